@@ -1,0 +1,338 @@
+//! The lane kernel: N orbits iterated side by side in fixed-size arrays that LLVM turns into
+//! vector instructions (8 × f64 or 16 × f32 per block), compiled for the instruction set
+//! `crate::simd` selects at run time.
+//!
+//! Each lane follows exactly the scalar loop of `reference.rs`: test `|z|² > R²`, stop at
+//! the limit, step with the family's own step function. A lane that stops is frozen (its `z`
+//! and `dz` are no longer updated) while the others go on, so an escaped lane reports the
+//! same `z`, `dz` and count as the scalar loop, bit for bit.
+
+use num_complex::{Complex, Complex64};
+
+use super::{
+    Escape, Outcome,
+    family::{burning_ship_step, quadratic_step, tricorn_step},
+    reference::outside,
+};
+use crate::{
+    Real,
+    simd::{self, LaneTask, SimdLevel},
+};
+
+/// The maps that have a lane kernel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kernel {
+    /// `z² + c`.
+    Quadratic,
+    /// `(|x| + i|y|)² + c`.
+    BurningShip,
+    /// `z̄² + c`.
+    Tricorn,
+}
+
+/// What to iterate: the map, the limits, and whether this is a Julia set.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Job {
+    pub(crate) kernel: Kernel,
+    pub(crate) max: u32,
+    /// Escape radius squared, in f64 (converted to `T` once).
+    pub(crate) r2: f64,
+    /// `Some(c)` for a Julia set, `None` for the parameter plane.
+    pub(crate) julia_c: Option<[f64; 2]>,
+    pub(crate) derivative: bool,
+    pub(crate) periodicity: bool,
+    /// A test proving parameter-plane points bounded (the Mandelbrot cardioid and disc).
+    pub(crate) interior: Option<fn(Complex64) -> bool>,
+}
+
+/// Steps between checks whether any lane is still running.
+const CHUNK: u32 = 8;
+
+/// Iterates every point of `points` into `out` (same length) on the detected SIMD level.
+pub(crate) fn run<T: Real>(job: &Job, points: &[Complex<T>], out: &mut [Escape<T>]) {
+    run_at(simd::simd_level(), job, points, out);
+}
+
+/// Iterates on the given SIMD level (the portable build where the CPU lacks it).
+pub(crate) fn run_at<T: Real>(
+    level: SimdLevel,
+    job: &Job,
+    points: &[Complex<T>],
+    out: &mut [Escape<T>],
+) {
+    simd::run_at(level, Task { job, points, out });
+}
+
+struct Task<'a, T> {
+    job: &'a Job,
+    points: &'a [Complex<T>],
+    out: &'a mut [Escape<T>],
+}
+
+impl<T: Real> LaneTask for Task<'_, T> {
+    type Output = ();
+    #[inline(always)]
+    fn run(self) {
+        // 16 lanes: two 512-bit (or four 256-bit) vectors of f64, one (or two) of f32, enough
+        // independent chains to hide the multiply and add latencies. (With 8 lanes of f64,
+        // LLVM 20 left the f64 kernel scalar.)
+        dispatch::<T, 16>(self.job, self.points, self.out);
+    }
+}
+
+#[inline(always)]
+fn dispatch<T: Real, const N: usize>(job: &Job, points: &[Complex<T>], out: &mut [Escape<T>]) {
+    match (job.kernel, job.derivative) {
+        (Kernel::Quadratic, true) => blocks::<T, N, _>(job, points, out, |z, dz, c, dc| {
+            quadratic_step(z, dz, c, dc, true)
+        }),
+        (Kernel::Quadratic, false) => blocks::<T, N, _>(job, points, out, |z, dz, c, dc| {
+            quadratic_step(z, dz, c, dc, false)
+        }),
+        (Kernel::BurningShip, true) => blocks::<T, N, _>(job, points, out, |z, dz, c, dc| {
+            burning_ship_step(z, dz, c, dc, true)
+        }),
+        (Kernel::BurningShip, false) => blocks::<T, N, _>(job, points, out, |z, dz, c, dc| {
+            burning_ship_step(z, dz, c, dc, false)
+        }),
+        (Kernel::Tricorn, true) => blocks::<T, N, _>(job, points, out, |z, dz, c, dc| {
+            tricorn_step(z, dz, c, dc, true)
+        }),
+        (Kernel::Tricorn, false) => blocks::<T, N, _>(job, points, out, |z, dz, c, dc| {
+            tricorn_step(z, dz, c, dc, false)
+        }),
+    }
+}
+
+type Pair<T> = [T; 2];
+
+#[inline(always)]
+fn blocks<T: Real, const N: usize, S>(
+    job: &Job,
+    points: &[Complex<T>],
+    out: &mut [Escape<T>],
+    step: S,
+) where
+    S: Fn(Pair<T>, Pair<T>, Pair<T>, T) -> (Pair<T>, Pair<T>) + Copy,
+{
+    for (pts, res) in points.chunks(N).zip(out.chunks_mut(N)) {
+        let mut lane_pts = [pts[0]; N];
+        lane_pts[..pts.len()].copy_from_slice(pts);
+        let results = block::<T, N, S>(job, &lane_pts, step);
+        res.copy_from_slice(&results[..pts.len()]);
+    }
+}
+
+#[inline(always)]
+fn block<T: Real, const N: usize, S>(job: &Job, pts: &[Complex<T>; N], step: S) -> [Escape<T>; N]
+where
+    S: Fn(Pair<T>, Pair<T>, Pair<T>, T) -> (Pair<T>, Pair<T>) + Copy,
+{
+    let zero = T::zero();
+    let r2 = T::from_f64(job.r2);
+    let mut x = [zero; N];
+    let mut y = [zero; N];
+    let mut dx = [T::one(); N];
+    let mut dy = [zero; N];
+    let mut active = [true; N];
+    let mut escaped = [false; N];
+    let mut count = [job.max; N];
+    for l in 0..N {
+        x[l] = pts[l].re;
+        y[l] = pts[l].im;
+    }
+    let (cx, cy, n0, dc) = match job.julia_c {
+        Some([jx, jy]) => ([T::from_f64(jx); N], [T::from_f64(jy); N], 0, zero),
+        None => {
+            if let Some(inside) = job.interior {
+                for l in 0..N {
+                    active[l] = !inside(Complex64::new(x[l].to_f64(), y[l].to_f64()));
+                }
+            }
+            (x, y, 1, T::one())
+        }
+    };
+
+    let mut n: u32 = n0;
+    let mut sx = x;
+    let mut sy = y;
+    let mut next_save = n.saturating_add(1);
+    'outer: loop {
+        for _ in 0..CHUNK {
+            // The escape test on z_n.
+            for l in 0..N {
+                let e = active[l] & outside([x[l], y[l]], r2);
+                escaped[l] |= e;
+                count[l] = if e { n } else { count[l] };
+                active[l] &= !e;
+            }
+            if n >= job.max {
+                break 'outer;
+            }
+            // One step for the lanes still running; the others keep their values.
+            for l in 0..N {
+                let ([nx, ny], [ndx, ndy]) = step([x[l], y[l]], [dx[l], dy[l]], [cx[l], cy[l]], dc);
+                let a = active[l];
+                x[l] = if a { nx } else { x[l] };
+                y[l] = if a { ny } else { y[l] };
+                dx[l] = if a { ndx } else { dx[l] };
+                dy[l] = if a { ndy } else { dy[l] };
+            }
+            n += 1;
+            if job.periodicity {
+                // Exact cycle detection (Brent): see `reference::iterate_periodic`.
+                for l in 0..N {
+                    active[l] &= !((x[l] == sx[l]) & (y[l] == sy[l]));
+                }
+                if n == next_save {
+                    sx = x;
+                    sy = y;
+                    next_save = next_save.saturating_mul(2);
+                }
+            }
+        }
+        if !active.iter().any(|&a| a) {
+            break;
+        }
+    }
+
+    core::array::from_fn(|l| {
+        if escaped[l] {
+            Escape {
+                iterations: count[l],
+                outcome: Outcome::Escaped,
+                z: Complex::new(x[l], y[l]),
+                dz: Complex::new(dx[l], dy[l]),
+            }
+        } else {
+            Escape::bounded(job.max, Complex::new(x[l], y[l]))
+        }
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::escape::reference::{Orbit, iterate_plain};
+    use crate::{BurningShip, EscapeTime, Julia, Mandelbrot, Tricorn, escape::family::Family};
+    use proptest::prelude::*;
+
+    /// The plain scalar loop for one point, the reference for every lane result.
+    fn plain<T: Real, F: Family>(
+        f: &F,
+        julia: Option<[f64; 2]>,
+        p: Complex<T>,
+        max: u32,
+        r: f64,
+    ) -> Escape<T> {
+        let orbit = match julia {
+            Some([jx, jy]) => Orbit {
+                n0: 0,
+                z: [p.re, p.im],
+                dz: [T::one(), T::zero()],
+                c: [T::from_f64(jx), T::from_f64(jy)],
+                dc: T::zero(),
+            },
+            None => Orbit {
+                n0: 1,
+                z: [p.re, p.im],
+                dz: [T::one(), T::zero()],
+                c: [p.re, p.im],
+                dc: T::one(),
+            },
+        };
+        iterate_plain(f, orbit, max, T::from_f64(r * r), true)
+    }
+
+    /// Bitwise equality (widening f32 to f64 is exact and injective on non-NaN values).
+    fn bits<T: Real>(v: T) -> u64 {
+        v.to_f64().to_bits()
+    }
+
+    fn same<T: Real>(a: &Escape<T>, b: &Escape<T>) -> bool {
+        a.outcome == b.outcome
+            && a.iterations == b.iterations
+            && (!a.escaped()
+                || [a.z.re, a.z.im, a.dz.re, a.dz.im].map(bits)
+                    == [b.z.re, b.z.im, b.dz.re, b.dz.im].map(bits))
+    }
+
+    fn check_all_levels<T: Real, F: Family + EscapeTime<T>>(
+        f: &F,
+        julia: Option<[f64; 2]>,
+        job: Job,
+        points: &[Complex<T>],
+    ) -> Result<(), TestCaseError> {
+        let radius = job.r2.sqrt();
+        for level in simd::available_levels() {
+            let mut out =
+                vec![Escape::bounded(0, Complex::new(T::zero(), T::zero())); points.len()];
+            run_at(level, &job, points, &mut out);
+            for (p, o) in points.iter().zip(&out) {
+                let r = plain(f, julia, *p, job.max, radius);
+                prop_assert!(
+                    same(o, &r),
+                    "level {level:?} point {p:?}: lanes {o:?} vs plain {r:?}"
+                );
+            }
+        }
+        Ok(())
+    }
+
+    fn points<T: Real>(raw: &[(f64, f64)]) -> Vec<Complex<T>> {
+        raw.iter()
+            .map(|&(x, y)| Complex::new(T::from_f64(x), T::from_f64(y)))
+            .collect()
+    }
+
+    fn job(kernel: Kernel, max: u32, julia_c: Option<[f64; 2]>, checks: bool) -> Job {
+        Job {
+            kernel,
+            max,
+            r2: 256.0 * 256.0,
+            julia_c,
+            derivative: true,
+            periodicity: checks,
+            interior: if checks && julia_c.is_none() && kernel == Kernel::Quadratic {
+                Some(crate::escape::family::in_main_cardioid_or_bulb)
+            } else {
+                None
+            },
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(48))]
+
+        /// Every SIMD level, with and without interior shortcuts, matches the plain loop on
+        /// points around the Mandelbrot set (counts, outcomes, and z, dz of escaped points).
+        #[test]
+        fn lanes_match_plain_loop_mandelbrot(
+            raw in prop::collection::vec((-2.2f64..0.8, -1.3f64..1.3), 1..40),
+            max in 1u32..600,
+            checks in any::<bool>(),
+        ) {
+            let m = Mandelbrot::new();
+            check_all_levels(&m, None, job(Kernel::Quadratic, max, None, checks), &points::<f64>(&raw))?;
+            check_all_levels(&m, None, job(Kernel::Quadratic, max, None, checks), &points::<f32>(&raw))?;
+        }
+
+        #[test]
+        fn lanes_match_plain_loop_other_families(
+            raw in prop::collection::vec((-2.2f64..1.5, -2.0f64..1.3), 1..40),
+            max in 1u32..400,
+            checks in any::<bool>(),
+            c in (-1.0f64..1.0, -1.0f64..1.0),
+        ) {
+            let b = BurningShip::new();
+            let t = Tricorn::new();
+            check_all_levels(&b, None, job(Kernel::BurningShip, max, None, checks), &points::<f64>(&raw))?;
+            check_all_levels(&t, None, job(Kernel::Tricorn, max, None, checks), &points::<f32>(&raw))?;
+            let jc = Some([c.0, c.1]);
+            let j = Julia::new(Mandelbrot::new(), Complex64::new(c.0, c.1)).unwrap();
+            let mut jjob = job(Kernel::Quadratic, max, jc, checks);
+            jjob.r2 = j.radius() * j.radius();
+            check_all_levels(j.family(), jc, jjob, &points::<f64>(&raw))?;
+        }
+    }
+}

@@ -1,0 +1,39 @@
+#![doc = include_str!("../README.md")]
+//!
+//! ## Feature flags
+#![doc = document_features::document_features!()]
+#![cfg_attr(docsrs, feature(doc_cfg))]
+#![doc(test(attr(deny(warnings))))]
+
+mod color;
+mod error;
+mod escape;
+mod quaternion;
+mod real;
+mod render;
+mod simd;
+mod viewport;
+
+pub use color::{
+    Colouring, CosinePalette, Gradient, Palette, Rgb, Sample, Scheme, Stop, hsv, linear_to_srgb,
+    srgb_to_linear, to_rgba8,
+};
+pub use error::Error;
+pub use escape::family::{
+    BurningShip, Connectedness, DEFAULT_MAX_ITERATIONS, Family, Julia, Mandelbrot, Settings,
+    Tricorn, in_main_cardioid_or_bulb,
+};
+pub use escape::multibrot::Multibrot;
+pub use escape::newton::{NEWTON_DEFAULT_TOLERANCE, NEWTON_MAX_DEGREE, Newton};
+pub use escape::{DEFAULT_BAILOUT, Escape, EscapeTime, MAX_ITERATIONS_LIMIT, Outcome};
+pub use quaternion::{Quaternion, Quaternion32, Quaternion64};
+pub use real::Real;
+pub use render::{
+    EscapeBuffer, MAX_ESCAPE_SAMPLES, Progress, RgbaImage, render_escapes,
+    render_escapes_with_progress, render_iterations, render_rgba, render_rgba_with_progress,
+};
+pub use simd::{SimdLevel, available_levels, simd_level, supports};
+pub use viewport::{MAX_DIMENSION, MAX_PIXELS, MAX_SUPERSAMPLE, UNIT_SCALE, Viewport};
+
+/// Complex numbers, re-exported from [`num_complex`].
+pub use num_complex::{Complex, Complex32, Complex64};
