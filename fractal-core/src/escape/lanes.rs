@@ -123,24 +123,112 @@ fn blocks<T: Real, const N: usize, S>(
     }
 }
 
+/// The state of one block of N orbits. Lanes that stop keep their result in `rz`/`rdz`; in
+/// the unchecked phase their working state goes on evolving unused.
+struct Block<T, const N: usize> {
+    x: [T; N],
+    y: [T; N],
+    dx: [T; N],
+    dy: [T; N],
+    cx: [T; N],
+    cy: [T; N],
+    dc: T,
+    r2: T,
+    /// Lanes still iterating.
+    active: [bool; N],
+    /// Lanes that escaped, with their count and their `z`, `dz` at that step.
+    escaped: [bool; N],
+    count: [u32; N],
+    rz: [[T; 2]; N],
+    rdz: [[T; 2]; N],
+    /// The step count of every active lane (they all start together).
+    n: u32,
+    /// Brent's saved iterate and when to save the next one.
+    sx: [T; N],
+    sy: [T; N],
+    next_save: u32,
+}
+
+impl<T: Real, const N: usize> Block<T, N> {
+    /// Tests `z_n` of the active lanes; escaped ones stop with count `n` and their state.
+    #[inline(always)]
+    fn test(&mut self) {
+        for l in 0..N {
+            let e = self.active[l] & outside([self.x[l], self.y[l]], self.r2);
+            self.escaped[l] |= e;
+            self.count[l] = if e { self.n } else { self.count[l] };
+            self.rz[l] = if e {
+                [self.x[l], self.y[l]]
+            } else {
+                self.rz[l]
+            };
+            self.rdz[l] = if e {
+                [self.dx[l], self.dy[l]]
+            } else {
+                self.rdz[l]
+            };
+            self.active[l] &= !e;
+        }
+    }
+
+    /// One step of every lane, active or not (stopped lanes' results are kept elsewhere).
+    #[inline(always)]
+    fn step<S>(&mut self, step: S)
+    where
+        S: Fn(Pair<T>, Pair<T>, Pair<T>, T) -> (Pair<T>, Pair<T>),
+    {
+        for l in 0..N {
+            let ([x, y], [dx, dy]) = step(
+                [self.x[l], self.y[l]],
+                [self.dx[l], self.dy[l]],
+                [self.cx[l], self.cy[l]],
+                self.dc,
+            );
+            (self.x[l], self.y[l], self.dx[l], self.dy[l]) = (x, y, dx, dy);
+        }
+        self.n += 1;
+    }
+
+    /// Exact cycle detection (Brent): an active lane whose iterate equals its saved one bit
+    /// for bit is periodic and stops as bounded. Saves the iterate once `n` reaches
+    /// `next_save`. Checking at any subset of steps is still exact; it only finds the cycle
+    /// later. See `reference::iterate_periodic`.
+    #[inline(always)]
+    fn periodicity(&mut self) {
+        for l in 0..N {
+            self.active[l] &= !((self.x[l] == self.sx[l]) & (self.y[l] == self.sy[l]));
+        }
+        if self.n >= self.next_save {
+            self.sx = self.x;
+            self.sy = self.y;
+            self.next_save = self.n.saturating_mul(2);
+        }
+    }
+
+    #[inline(always)]
+    fn any_active(&self) -> bool {
+        self.active.iter().any(|&a| a)
+    }
+}
+
+/// Iterates one block of N points.
+///
+/// Steps run in chunks of [`CHUNK`] without escape tests (no masks, no blends); after a chunk
+/// one test tells whether any active lane left the escape disc. Escape is monotone — once
+/// `|z| > R ≥ max(2, |c|)`, `|f(z) + c| > |z|` for these maps, and NaN stays NaN — so a
+/// lane inside at the end of a chunk was inside at every step of it. If some lane did
+/// escape, the block goes back to the chunk's start and replays it step by step with a test
+/// after each step, which finds the exact escape step and iterate. The results are therefore
+/// those of the plain loop.
 #[inline(always)]
 fn block<T: Real, const N: usize, S>(job: &Job, pts: &[Complex<T>; N], step: S) -> [Escape<T>; N]
 where
     S: Fn(Pair<T>, Pair<T>, Pair<T>, T) -> (Pair<T>, Pair<T>) + Copy,
 {
     let zero = T::zero();
-    let r2 = T::from_f64(job.r2);
-    let mut x = [zero; N];
-    let mut y = [zero; N];
-    let mut dx = [T::one(); N];
-    let mut dy = [zero; N];
+    let x: [T; N] = core::array::from_fn(|l| pts[l].re);
+    let y: [T; N] = core::array::from_fn(|l| pts[l].im);
     let mut active = [true; N];
-    let mut escaped = [false; N];
-    let mut count = [job.max; N];
-    for l in 0..N {
-        x[l] = pts[l].re;
-        y[l] = pts[l].im;
-    }
     let (cx, cy, n0, dc) = match job.julia_c {
         Some([jx, jy]) => ([T::from_f64(jx); N], [T::from_f64(jy); N], 0, zero),
         None => {
@@ -152,60 +240,64 @@ where
             (x, y, 1, T::one())
         }
     };
-
-    let mut n: u32 = n0;
-    let mut sx = x;
-    let mut sy = y;
-    let mut next_save = n.saturating_add(1);
-    'outer: loop {
-        for _ in 0..CHUNK {
-            // The escape test on z_n.
-            for l in 0..N {
-                let e = active[l] & outside([x[l], y[l]], r2);
-                escaped[l] |= e;
-                count[l] = if e { n } else { count[l] };
-                active[l] &= !e;
+    let mut b = Block {
+        x,
+        y,
+        dx: [T::one(); N],
+        dy: [zero; N],
+        cx,
+        cy,
+        dc,
+        r2: T::from_f64(job.r2),
+        active,
+        escaped: [false; N],
+        count: [job.max; N],
+        rz: [[zero; 2]; N],
+        rdz: [[zero; 2]; N],
+        n: n0,
+        sx: x,
+        sy: y,
+        next_save: n0.saturating_add(1),
+    };
+    b.test();
+    while b.any_active() && b.n < job.max {
+        if job.max - b.n >= CHUNK {
+            let saved = (b.x, b.y, b.dx, b.dy);
+            for _ in 0..CHUNK {
+                b.step(step);
             }
-            if n >= job.max {
-                break 'outer;
-            }
-            // One step for the lanes still running; the others keep their values.
-            for l in 0..N {
-                let ([nx, ny], [ndx, ndy]) = step([x[l], y[l]], [dx[l], dy[l]], [cx[l], cy[l]], dc);
-                let a = active[l];
-                x[l] = if a { nx } else { x[l] };
-                y[l] = if a { ny } else { y[l] };
-                dx[l] = if a { ndx } else { dx[l] };
-                dy[l] = if a { ndy } else { dy[l] };
-            }
-            n += 1;
-            if job.periodicity {
-                // Exact cycle detection (Brent): see `reference::iterate_periodic`.
-                for l in 0..N {
-                    active[l] &= !((x[l] == sx[l]) & (y[l] == sy[l]));
+            let left = (0..N).any(|l| b.active[l] & outside([b.x[l], b.y[l]], b.r2));
+            if !left {
+                if job.periodicity {
+                    b.periodicity();
                 }
-                if n == next_save {
-                    sx = x;
-                    sy = y;
-                    next_save = next_save.saturating_mul(2);
-                }
+                continue;
             }
+            (b.x, b.y, b.dx, b.dy) = saved;
+            b.n -= CHUNK;
         }
-        if !active.iter().any(|&a| a) {
-            break;
+        // Checked steps: the replay of a chunk in which a lane escaped, or the tail before
+        // the iteration limit.
+        let steps = CHUNK.min(job.max - b.n);
+        for _ in 0..steps {
+            b.step(step);
+            b.test();
+            if job.periodicity {
+                b.periodicity();
+            }
         }
     }
 
     core::array::from_fn(|l| {
-        if escaped[l] {
+        if b.escaped[l] {
             Escape {
-                iterations: count[l],
+                iterations: b.count[l],
                 outcome: Outcome::Escaped,
-                z: Complex::new(x[l], y[l]),
-                dz: Complex::new(dx[l], dy[l]),
+                z: Complex::new(b.rz[l][0], b.rz[l][1]),
+                dz: Complex::new(b.rdz[l][0], b.rdz[l][1]),
             }
         } else {
-            Escape::bounded(job.max, Complex::new(x[l], y[l]))
+            Escape::bounded(job.max, Complex::new(b.x[l], b.y[l]))
         }
     })
 }
