@@ -5,7 +5,7 @@
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use fractal_core::{
-    Colouring, Complex, Complex64, Escape, EscapeTime, Mandelbrot, Real, Viewport, render_escapes,
+    Complex, Complex64, Escape, EscapeTime, Mandelbrot, Real, Viewport, render_escapes,
 };
 
 const SIZE: u32 = 1024;
@@ -55,11 +55,14 @@ fn bench(c: &mut Criterion) {
         .unwrap()
         .with_interior_checks(false);
     let fast = plain.with_interior_checks(true);
+    // Without the derivative (what a smooth-coloured render needs): the scalar loop hides the
+    // derivative in its latency shadow, the lanes pay for it in throughput.
+    let plain_nd = plain.with_derivative(false);
+    let fast_nd = fast.with_derivative(false);
     let all = rayon::current_num_threads();
     let mut g = c.benchmark_group("mandelbrot_1024_full_view_1000_iter");
     g.sample_size(10);
     g.throughput(Throughput::Elements(pixel_iterations(&plain)));
-    let _ = Colouring::default();
     macro_rules! case {
         ($name:expr, $t:ty, $f:expr, $threads:expr) => {
             g.bench_function(
@@ -76,6 +79,12 @@ fn bench(c: &mut Criterion) {
     case!("lanes", f32, plain, 1);
     case!("fast", f32, fast, 1);
     case!("fast", f32, fast, all);
+    case!("scalar_reference_no_derivative", f64, Scalar(plain_nd), 1);
+    case!("lanes_no_derivative", f64, plain_nd, 1);
+    case!("fast_no_derivative", f64, fast_nd, 1);
+    case!("scalar_reference_no_derivative", f32, Scalar(plain_nd), 1);
+    case!("lanes_no_derivative", f32, plain_nd, 1);
+    case!("fast_no_derivative", f32, fast_nd, 1);
     g.finish();
 }
 
