@@ -5,7 +5,8 @@
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use fractal_core::{
-    Complex, Complex64, Escape, EscapeTime, Mandelbrot, Real, Viewport, render_escapes,
+    Complex, Complex64, Escape, EscapeBuffer, EscapeTime, Mandelbrot, Real, Viewport,
+    render_escapes,
 };
 
 const SIZE: u32 = 1024;
@@ -38,15 +39,10 @@ fn pixel_iterations(plain: &Mandelbrot) -> u64 {
     buf.as_slice().iter().map(|e| u64::from(e.iterations)).sum()
 }
 
-fn run<T: Real, F: EscapeTime<T> + Sync>(f: &F, threads: usize) {
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .unwrap();
-    pool.install(|| {
-        let buf = render_escapes::<T, _>(f, &view()).unwrap();
-        std::hint::black_box(buf);
-    });
+/// Renders the escape buffer on `pool`. The buffer is returned so that criterion drops it
+/// outside the timed region (`iter_with_large_drop`): freeing 48 MB is not rendering.
+fn run<T: Real, F: EscapeTime<T> + Sync>(f: &F, pool: &rayon::ThreadPool) -> EscapeBuffer<T> {
+    pool.install(|| render_escapes::<T, _>(f, &view()).unwrap())
 }
 
 fn bench(c: &mut Criterion) {
@@ -60,6 +56,14 @@ fn bench(c: &mut Criterion) {
     let plain_nd = plain.with_derivative(false);
     let fast_nd = fast.with_derivative(false);
     let all = rayon::current_num_threads();
+    let pools: Vec<rayon::ThreadPool> = (0..=all)
+        .map(|n| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(n.max(1))
+                .build()
+                .unwrap()
+        })
+        .collect();
     let mut g = c.benchmark_group("mandelbrot_1024_full_view_1000_iter");
     g.sample_size(10);
     g.throughput(Throughput::Elements(pixel_iterations(&plain)));
@@ -67,12 +71,14 @@ fn bench(c: &mut Criterion) {
         ($name:expr, $t:ty, $f:expr, $threads:expr) => {
             g.bench_function(
                 BenchmarkId::new($name, format!("{}/{}t", stringify!($t), $threads)),
-                |b| b.iter(|| run::<$t, _>(&$f, $threads)),
+                |b| b.iter_with_large_drop(|| run::<$t, _>(&$f, &pools[$threads])),
             );
         };
     }
     case!("scalar_reference", f64, Scalar(plain), 1);
+    case!("scalar_reference", f64, Scalar(plain), all);
     case!("lanes", f64, plain, 1);
+    case!("lanes", f64, plain, all);
     case!("fast", f64, fast, 1);
     case!("fast", f64, fast, all);
     case!("scalar_reference", f32, Scalar(plain), 1);

@@ -272,12 +272,14 @@ impl Sample {
 }
 
 impl Colouring {
-    /// Smooth colouring with `palette`, one palette cycle per 64 iterations.
+    /// Smooth colouring with `palette`, one palette cycle per 25 iterations (density 0.04:
+    /// with the default escape radius the exterior of a full view spans a few tens of
+    /// smooth iterations, so this shows several bands of the palette).
     pub fn smooth(palette: Palette) -> Self {
         Self {
             scheme: Scheme::Smooth,
             palette,
-            density: 1.0 / 64.0,
+            density: 0.04,
             offset: 0.0,
             interior: [0.0; 3],
         }
@@ -297,6 +299,24 @@ impl Colouring {
             scheme: Scheme::NewtonRoots { shading: 0.08 },
             ..Self::smooth(Palette::default())
         }
+    }
+
+    /// The same colouring with `density` palette cycles per iteration.
+    pub fn with_density(mut self, density: f32) -> Self {
+        self.density = density;
+        self
+    }
+
+    /// The same colouring with the palette shifted by `offset` cycles.
+    pub fn with_offset(mut self, offset: f32) -> Self {
+        self.offset = offset;
+        self
+    }
+
+    /// The same colouring with `color` for bounded points.
+    pub fn with_interior(mut self, color: Rgb) -> Self {
+        self.interior = color;
+        self
     }
 
     /// The colour of one sample.

@@ -151,6 +151,22 @@ fn for_each_row<E: Send, S>(
     }
 }
 
+/// A vector of `len` copies of `value`, written in parallel with the `rayon` feature (a large
+/// buffer's page faults and stores would otherwise be a serial part of every render).
+fn filled<E: Copy + Send + Sync>(len: usize, value: E) -> Vec<E> {
+    #[cfg(feature = "rayon")]
+    {
+        use rayon::prelude::*;
+        let mut v = Vec::with_capacity(len);
+        v.par_extend(rayon::iter::repeat_n(value, len));
+        v
+    }
+    #[cfg(not(feature = "rayon"))]
+    {
+        vec![value; len]
+    }
+}
+
 /// Iterates every sample of `view` (all `width·n × height·n` of them).
 ///
 /// # Errors
@@ -187,7 +203,7 @@ where
     }
     let max = render_iterations(fractal, view);
     let zero = Complex::new(T::zero(), T::zero());
-    let mut data = vec![Escape::bounded(0, zero); samples as usize];
+    let mut data = filled(samples as usize, Escape::bounded(0, zero));
     for_each_row(
         &mut data,
         w as usize,

@@ -94,6 +94,24 @@ impl Viewport {
         })
     }
 
+    /// A window centred on `center` at `zoom` (a window [`UNIT_SCALE`]` / zoom` units tall).
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] or [`Error::OutOfRange`] unless `zoom` is finite and positive (and
+    /// small enough that the window height stays positive); otherwise as [`Viewport::new`].
+    pub fn from_zoom(center: Complex64, zoom: f64, width: u32, height: u32) -> Result<Self, Error> {
+        let zoom = finite("zoom", zoom)?;
+        let scale = UNIT_SCALE / zoom;
+        if zoom <= 0.0 || scale <= 0.0 {
+            return Err(Error::OutOfRange {
+                name: "zoom",
+                value: zoom,
+                expected: "greater than 0 (and below about 1e308)",
+            });
+        }
+        Self::new(center, scale, width, height)
+    }
+
     /// The same window rotated counter-clockwise by `radians`.
     ///
     /// # Errors
@@ -237,6 +255,26 @@ mod tests {
         assert!(v.with_supersample(0).is_err());
         assert!(v.with_supersample(17).is_err());
         assert!(v.with_rotation(f64::NAN).is_err());
+        assert!(matches!(
+            Viewport::from_zoom(c, 0.0, 10, 10),
+            Err(Error::OutOfRange { .. })
+        ));
+        assert!(matches!(
+            Viewport::from_zoom(c, -2.0, 10, 10),
+            Err(Error::OutOfRange { .. })
+        ));
+        assert!(matches!(
+            Viewport::from_zoom(c, f64::NAN, 10, 10),
+            Err(Error::NonFinite { .. })
+        ));
+        assert!(matches!(
+            Viewport::from_zoom(c, 1e-320, 10, 10),
+            Err(Error::NonFinite { .. })
+        ));
+        assert_eq!(
+            Viewport::from_zoom(c, 2.0, 10, 10).unwrap().scale(),
+            UNIT_SCALE / 2.0
+        );
     }
 
     #[test]

@@ -68,14 +68,14 @@ fn golden_checksums_per_family() {
         ),
     ];
     let expected: [u64; 9] = [
-        0x099a_6925_9371_fc39,
-        0xc4ae_8e33_e242_e255,
-        0x4d99_4e10_d0e7_30d1,
-        0x036a_d25b_41ba_aa09,
-        0x1c9b_cfcd_35af_693b,
-        0xa6c1_84d6_7f66_8e8f,
-        0xfc63_3432_92e8_3285,
-        0xedd9_7468_c4ec_d931,
+        0xcc97_7a07_8cb1_6139,
+        0x890d_02c5_d700_494d,
+        0x0606_72c7_4229_c909,
+        0x55a4_646d_03e7_1279,
+        0xc001_db90_ad92_3648,
+        0xdb62_5bd2_3c4f_1d8a,
+        0xb34c_1d49_aa2d_16b1,
+        0x1991_4fdd_b498_51e1,
         0x24c5_d463_3ed9_cb94,
     ];
     let report: Vec<String> = got.iter().map(|(n, g)| format!("{n}: {g:#018x}")).collect();

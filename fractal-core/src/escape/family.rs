@@ -36,6 +36,10 @@ pub trait Family: Copy + Send + Sync + core::fmt::Debug + sealed::Sealed {
     /// The shared settings (iteration limit, bailout, switches).
     fn settings(&self) -> &Settings;
 
+    /// The shared settings, to change (used by the `with_*` builders of [`Julia`]).
+    #[doc(hidden)]
+    fn settings_mut(&mut self) -> &mut Settings;
+
     /// The degree of the map at infinity, for the smooth iteration count; `None` where the
     /// orbit of infinity is not superattracting (powers ≤ 1).
     fn degree(&self) -> Option<f64>;
@@ -78,6 +82,31 @@ impl Default for Settings {
 }
 
 impl Settings {
+    pub(crate) fn set_max_iterations(&mut self, n: u32) -> Result<(), Error> {
+        if n == 0 {
+            return Err(Error::OutOfRange {
+                name: "max_iterations",
+                value: 0.0,
+                expected: "at least 1",
+            });
+        }
+        self.max_iterations = Some(n.min(MAX_ITERATIONS_LIMIT));
+        Ok(())
+    }
+
+    pub(crate) fn set_bailout(&mut self, radius: f64) -> Result<(), Error> {
+        let radius = finite("bailout", radius)?;
+        if radius <= 0.0 {
+            return Err(Error::OutOfRange {
+                name: "bailout",
+                value: radius,
+                expected: "greater than 0",
+            });
+        }
+        self.bailout = radius;
+        Ok(())
+    }
+
     /// The iteration limit set by the user, `None` when it is to be chosen from the zoom.
     pub fn iteration_limit(&self) -> Option<u32> {
         self.max_iterations
@@ -114,14 +143,7 @@ macro_rules! settings_builders {
             /// # Errors
             /// [`Error::OutOfRange`] when `n` is 0.
             pub fn with_max_iterations(mut self, n: u32) -> Result<Self, Error> {
-                if n == 0 {
-                    return Err(Error::OutOfRange {
-                        name: "max_iterations",
-                        value: 0.0,
-                        expected: "at least 1",
-                    });
-                }
-                self.settings.max_iterations = Some(n.min($crate::MAX_ITERATIONS_LIMIT));
+                self.settings.set_max_iterations(n)?;
                 Ok(self)
             }
 
@@ -132,15 +154,7 @@ macro_rules! settings_builders {
             /// # Errors
             /// [`Error::NonFinite`] for NaN or infinity, [`Error::OutOfRange`] for `R ≤ 0`.
             pub fn with_bailout(mut self, radius: f64) -> Result<Self, Error> {
-                let radius = finite("bailout", radius)?;
-                if radius <= 0.0 {
-                    return Err(Error::OutOfRange {
-                        name: "bailout",
-                        value: radius,
-                        expected: "greater than 0",
-                    });
-                }
-                self.settings.bailout = radius;
+                self.settings.set_bailout(radius)?;
                 Ok(self)
             }
 
@@ -328,6 +342,9 @@ impl Family for Mandelbrot {
     fn settings(&self) -> &Settings {
         &self.settings
     }
+    fn settings_mut(&mut self) -> &mut Settings {
+        &mut self.settings
+    }
     fn degree(&self) -> Option<f64> {
         Some(2.0)
     }
@@ -404,6 +421,9 @@ impl Family for BurningShip {
     fn settings(&self) -> &Settings {
         &self.settings
     }
+    fn settings_mut(&mut self) -> &mut Settings {
+        &mut self.settings
+    }
     fn degree(&self) -> Option<f64> {
         Some(2.0)
     }
@@ -467,6 +487,9 @@ impl Family for Tricorn {
     }
     fn settings(&self) -> &Settings {
         &self.settings
+    }
+    fn settings_mut(&mut self) -> &mut Settings {
+        &mut self.settings
     }
     fn degree(&self) -> Option<f64> {
         Some(2.0)
@@ -538,6 +561,37 @@ impl<F: Family> Julia<F> {
     /// The family this Julia set belongs to (with its settings).
     pub fn family(&self) -> &F {
         &self.family
+    }
+
+    /// Sets the iteration limit of the underlying family (see
+    /// [`Mandelbrot::with_max_iterations`]).
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] when `n` is 0.
+    pub fn with_max_iterations(mut self, n: u32) -> Result<Self, Error> {
+        self.family.settings_mut().set_max_iterations(n)?;
+        Ok(self)
+    }
+
+    /// Sets the escape radius (raised to `max(|c|, 2)` when smaller).
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for NaN or infinity, [`Error::OutOfRange`] for `R ≤ 0`.
+    pub fn with_bailout(mut self, radius: f64) -> Result<Self, Error> {
+        self.family.settings_mut().set_bailout(radius)?;
+        Ok(self)
+    }
+
+    /// Turns tracking of the derivative on or off (see [`Mandelbrot::with_derivative`]).
+    pub fn with_derivative(mut self, on: bool) -> Self {
+        self.family.settings_mut().derivative = on;
+        self
+    }
+
+    /// Turns periodicity detection on or off (see [`Mandelbrot::with_interior_checks`]).
+    pub fn with_interior_checks(mut self, on: bool) -> Self {
+        self.family.settings_mut().interior_checks = on;
+        self
     }
 
     /// The escape radius used: `max(R, |c|, 2)`.

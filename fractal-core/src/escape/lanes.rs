@@ -75,7 +75,8 @@ impl<T: Real> LaneTask for Task<'_, T> {
     fn run(self) {
         // 16 lanes: two 512-bit (or four 256-bit) vectors of f64, one (or two) of f32, enough
         // independent chains to hide the multiply and add latencies. (With 8 lanes of f64,
-        // LLVM 20 left the f64 kernel scalar.)
+        // LLVM 20 left the f64 kernel scalar; 32 lanes of f32 were faster without interior
+        // shortcuts and slower with them, the default.)
         dispatch::<T, 16>(self.job, self.points, self.out);
     }
 }
@@ -106,6 +107,8 @@ fn dispatch<T: Real, const N: usize>(job: &Job, points: &[Complex<T>], out: &mut
 
 type Pair<T> = [T; 2];
 
+/// Packs the points that need iterating into blocks of N lanes and scatters the results.
+/// Points an interior test proves bounded never take a lane, so blocks stay full of real work.
 #[inline(always)]
 fn blocks<T: Real, const N: usize, S>(
     job: &Job,
@@ -115,11 +118,37 @@ fn blocks<T: Real, const N: usize, S>(
 ) where
     S: Fn(Pair<T>, Pair<T>, Pair<T>, T) -> (Pair<T>, Pair<T>) + Copy,
 {
-    for (pts, res) in points.chunks(N).zip(out.chunks_mut(N)) {
-        let mut lane_pts = [pts[0]; N];
-        lane_pts[..pts.len()].copy_from_slice(pts);
+    let zero = Complex::new(T::zero(), T::zero());
+    let mut lane_pts = [zero; N];
+    let mut index = [0usize; N];
+    let mut k = 0;
+    for (i, p) in points.iter().enumerate() {
+        if let Some(inside) = job.interior {
+            if inside(Complex64::new(p.re.to_f64(), p.im.to_f64())) {
+                out[i] = Escape::bounded(job.max, zero);
+                continue;
+            }
+        }
+        lane_pts[k] = *p;
+        index[k] = i;
+        k += 1;
+        if k == N {
+            let results = block::<T, N, S>(job, &lane_pts, step);
+            for (&i, r) in index.iter().zip(&results) {
+                out[i] = *r;
+            }
+            k = 0;
+        }
+    }
+    if k > 0 {
+        // Pad the last block with copies of its first point; their results are dropped.
+        for l in k..N {
+            lane_pts[l] = lane_pts[0];
+        }
         let results = block::<T, N, S>(job, &lane_pts, step);
-        res.copy_from_slice(&results[..pts.len()]);
+        for (&i, r) in index[..k].iter().zip(&results) {
+            out[i] = *r;
+        }
     }
 }
 
@@ -228,17 +257,9 @@ where
     let zero = T::zero();
     let x: [T; N] = core::array::from_fn(|l| pts[l].re);
     let y: [T; N] = core::array::from_fn(|l| pts[l].im);
-    let mut active = [true; N];
     let (cx, cy, n0, dc) = match job.julia_c {
         Some([jx, jy]) => ([T::from_f64(jx); N], [T::from_f64(jy); N], 0, zero),
-        None => {
-            if let Some(inside) = job.interior {
-                for l in 0..N {
-                    active[l] = !inside(Complex64::new(x[l].to_f64(), y[l].to_f64()));
-                }
-            }
-            (x, y, 1, T::one())
-        }
+        None => (x, y, 1, T::one()),
     };
     let mut b = Block {
         x,
@@ -249,7 +270,7 @@ where
         cy,
         dc,
         r2: T::from_f64(job.r2),
-        active,
+        active: [true; N],
         escaped: [false; N],
         count: [job.max; N],
         rz: [[zero; 2]; N],

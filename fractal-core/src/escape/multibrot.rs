@@ -141,6 +141,9 @@ impl Family for Multibrot {
     fn settings(&self) -> &Settings {
         &self.settings
     }
+    fn settings_mut(&mut self) -> &mut Settings {
+        &mut self.settings
+    }
     fn degree(&self) -> Option<f64> {
         (self.power > 1.0).then_some(self.power)
     }

@@ -1,0 +1,237 @@
+//! Renders a curated view of every fractal family into `gallery/NAME.png` and writes
+//! `gallery/index.html`, which shows each picture with its parameters.
+//!
+//! ```text
+//! cargo run --release --example gallery
+//! cargo run --release --example gallery -- --out-dir /tmp/gallery --only seahorse-valley
+//! ```
+//!
+//! The entries are listed in [`entries`]; add a family by pushing one more.
+
+use std::error::Error;
+use std::path::PathBuf;
+
+use clap::Parser;
+use examples::Report;
+use examples::gallery::{Entry, format_complex, render_all};
+use fractal_core::{
+    BurningShip, Colouring, Complex64, Mandelbrot, Multibrot, Newton, Palette, Tricorn, Viewport,
+};
+
+/// Renders the gallery: a picture of every fractal family and an HTML page showing them.
+#[derive(Debug, Parser)]
+#[command(name = "gallery")]
+struct Cli {
+    /// Folder to write the images and index.html into.
+    #[arg(long, value_name = "DIR", default_value = "gallery")]
+    out_dir: PathBuf,
+    /// Render only the entries with these names (repeatable) [default: all].
+    #[arg(long, value_name = "NAME")]
+    only: Vec<String>,
+    /// List the entries and exit.
+    #[arg(long)]
+    list: bool,
+}
+
+/// Image size of every entry.
+const WIDTH: u32 = 800;
+/// Image height of every entry.
+const HEIGHT: u32 = 600;
+
+/// An 800×600 view centred on `re + i·im` at `zoom`, sampled `n × n` times per pixel.
+fn view(re: f64, im: f64, zoom: f64, n: u32) -> Result<Viewport, fractal_core::Error> {
+    Viewport::from_zoom(Complex64::new(re, im), zoom, WIDTH, HEIGHT)?.with_supersample(n)
+}
+
+/// A smooth colouring of `palette` with `density` palette cycles per iteration, starting
+/// `offset` cycles into the palette.
+fn smooth(palette: &str, density: f32, offset: f32) -> Result<Colouring, fractal_core::Error> {
+    Ok(Colouring::smooth(Palette::named(palette)?)
+        .with_density(density)
+        .with_offset(offset))
+}
+
+/// `x` rounded to 3 decimals (the roots found numerically print as `-0.5`, not
+/// `-0.5000000000000001`).
+fn round3(x: f64) -> f64 {
+    (x * 1000.0).round() / 1000.0
+}
+
+/// The pictures of the gallery, in the order the page shows them.
+fn entries() -> Result<Vec<Entry>, Box<dyn Error>> {
+    let mut entries = Vec::new();
+
+    entries.push(
+        Entry::escape_time(
+            "mandelbrot",
+            "The Mandelbrot set",
+            "Mandelbrot, z ↦ z² + c",
+            Mandelbrot::new(),
+            view(-0.75, 0.0, 1.15, 2)?,
+            "classic",
+            smooth("classic", 0.04, 0.0)?,
+        )
+        .describe("The whole set, coloured by the smooth (continuous) iteration count."),
+    );
+
+    let mut seahorse = Colouring::distance(Palette::named("ocean")?, 1.0);
+    seahorse.density = 0.02;
+    entries.push(
+        Entry::escape_time(
+            "seahorse-valley",
+            "Seahorse valley",
+            "Mandelbrot, z ↦ z² + c",
+            Mandelbrot::new(),
+            view(-0.743_643_887, 0.131_825_904, 600.0, 2)?,
+            "ocean",
+            seahorse,
+        )
+        .describe(
+            "A zoom into the valley between the main cardioid and the period-2 bulb. The \
+             distance estimate darkens the exterior near the set, so the filaments stay \
+             visible where the iteration bands crowd together.",
+        ),
+    );
+
+    let rabbit = Complex64::new(-0.123, 0.745);
+    entries.push(
+        Entry::escape_time(
+            "julia-rabbit",
+            "Douady's rabbit",
+            "Julia set of z ↦ z² + c",
+            Mandelbrot::new().julia(rabbit)?,
+            view(0.0, 0.0, 1.15, 2)?,
+            "classic",
+            smooth("classic", 0.04, 0.0)?,
+        )
+        .param("c", format_complex(rabbit))
+        .describe(
+            "c lies near the centre of the period-3 bulb of the Mandelbrot set: the interior \
+             is the basin of an attracting 3-cycle, and three lobes meet at every junction.",
+        ),
+    );
+
+    let spiral = Complex64::new(-0.8, 0.156);
+    entries.push(
+        Entry::escape_time(
+            "julia-spirals",
+            "Julia set c = −0.8 + 0.156i",
+            "Julia set of z ↦ z² + c",
+            Mandelbrot::new().julia(spiral)?,
+            view(0.0, 0.0, 1.2, 2)?,
+            "classic",
+            smooth("classic", 0.04, 0.0)?,
+        )
+        .param("c", format_complex(spiral))
+        .describe(
+            "c is just outside the Mandelbrot set (the orbit of 0 escapes), so the Julia set \
+             is a Cantor dust, whose points still cluster along spirals.",
+        ),
+    );
+
+    entries.push(
+        Entry::escape_time(
+            "burning-ship",
+            "The Burning Ship",
+            "Burning Ship, z ↦ (|Re z| + i|Im z|)² + c",
+            BurningShip::new(),
+            view(-1.765, -0.038, 28.0, 3)?.with_rotation(std::f64::consts::PI)?,
+            "fire",
+            smooth("fire", 0.01, 0.0)?,
+        )
+        .describe(
+            "The small ship on the negative real axis that gave the set its name. The view \
+             is turned 180°: in the y-up plane the Burning Ship hangs upside down.",
+        ),
+    );
+
+    entries.push(
+        Entry::escape_time(
+            "tricorn",
+            "The Tricorn",
+            "Tricorn (Mandelbar), z ↦ z̄² + c",
+            Tricorn::new(),
+            view(-0.25, 0.0, 0.95, 2)?,
+            "ocean",
+            smooth("ocean", 0.05, 0.0)?,
+        )
+        .describe("The antiholomorphic relative of the Mandelbrot set, with threefold symmetry."),
+    );
+
+    let power = 4.0;
+    entries.push(
+        Entry::escape_time(
+            "multibrot-4",
+            "Multibrot, power 4",
+            "Multibrot, z ↦ z⁴ + c",
+            Multibrot::new(power)?,
+            view(-0.05, 0.0, 1.25, 2)?,
+            "rainbow",
+            smooth("rainbow", 0.05, 0.3)?,
+        )
+        .param("power", format!("{power}"))
+        .describe("The degree-4 Multibrot set, with threefold symmetry (d − 1 = 3 lobes)."),
+    );
+
+    let (zero, one) = (Complex64::new(0.0, 0.0), Complex64::new(1.0, 0.0));
+    let newton = Newton::from_coefficients(&[-one, zero, zero, one])?;
+    let roots: Vec<String> = newton
+        .roots()
+        .iter()
+        .map(|r| format_complex(Complex64::new(round3(r.re), round3(r.im))))
+        .collect();
+    entries.push(
+        Entry::escape_time(
+            "newton-cubic",
+            "Newton's method for z³ − 1",
+            "Newton, z ↦ z − p(z)/p'(z)",
+            newton,
+            view(0.0, 0.0, 1.0, 2)?,
+            "hue per root",
+            Colouring::newton(),
+        )
+        .param("roots", roots.join(", "))
+        .param("relaxation", format_complex(newton.relaxation()))
+        .describe(
+            "The basins of the three cube roots of unity, one hue each, darker with the \
+             number of steps taken. Every boundary point touches all three basins.",
+        ),
+    );
+
+    Ok(entries)
+}
+
+fn main() -> Result<(), Report> {
+    let cli = Cli::parse();
+    let mut entries = entries()?;
+    if cli.list {
+        for e in &entries {
+            println!("{:<16} {}", e.name, e.title);
+        }
+        return Ok(());
+    }
+    if !cli.only.is_empty() {
+        if let Some(unknown) = cli
+            .only
+            .iter()
+            .find(|n| !entries.iter().any(|e| &e.name == *n))
+        {
+            let names: Vec<&str> = entries.iter().map(|e| e.name.as_str()).collect();
+            return Err(format!(
+                "no gallery entry named `{unknown}` (entries: {})",
+                names.join(", ")
+            )
+            .into());
+        }
+        entries.retain(|e| cli.only.contains(&e.name));
+    }
+    let start = std::time::Instant::now();
+    let index = render_all(&entries, &cli.out_dir)?;
+    println!(
+        "gallery of {} pictures written in {:.1} s: {}",
+        entries.len(),
+        start.elapsed().as_secs_f64(),
+        index.display()
+    );
+    Ok(())
+}

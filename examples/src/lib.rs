@@ -1,0 +1,361 @@
+#![doc = include_str!("../README.md")]
+
+use std::error::Error;
+use std::fmt;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+use clap::builder::PossibleValuesParser;
+use fractal_core::{
+    Colouring, Complex64, EscapeTime, Palette, RgbaImage, Scheme, UNIT_SCALE, Viewport,
+    render_iterations, render_rgba_with_progress,
+};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+
+pub mod gallery;
+
+/// The error type of the examples' `main`: any error, shown to the user as its message
+/// followed by its chain of causes (instead of the `Debug` form `main` would print for a
+/// plain `Box<dyn Error>`).
+///
+/// `?` converts every error (and `Box<dyn Error>`) into it.
+pub struct Report(Box<dyn Error>);
+
+impl<E: Into<Box<dyn Error>>> From<E> for Report {
+    fn from(error: E) -> Self {
+        Self(error.into())
+    }
+}
+
+impl fmt::Display for Report {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", self.0)?;
+        let mut source = self.0.source();
+        while let Some(cause) = source {
+            write!(f, ": {cause}")?;
+            source = cause.source();
+        }
+        Ok(())
+    }
+}
+
+impl fmt::Debug for Report {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Display::fmt(self, f)
+    }
+}
+
+/// An error with a sentence of context in front of the error that caused it.
+#[derive(Debug)]
+pub struct Context {
+    message: String,
+    source: Box<dyn Error>,
+}
+
+impl Context {
+    /// `source`, explained by `message`.
+    pub fn new(message: impl Into<String>, source: impl Into<Box<dyn Error>>) -> Self {
+        Self {
+            message: message.into(),
+            source: source.into(),
+        }
+    }
+}
+
+impl fmt::Display for Context {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl Error for Context {
+    fn source(&self) -> Option<&(dyn Error + 'static)> {
+        Some(&*self.source)
+    }
+}
+
+/// Where to look in the plane and how large an image to make: the options shared by the
+/// escape-time examples.
+#[derive(Clone, Debug, PartialEq, clap::Args)]
+pub struct ViewArgs {
+    /// Real part of the centre of the view.
+    #[arg(
+        long,
+        value_name = "X",
+        default_value_t = 0.0,
+        allow_negative_numbers = true
+    )]
+    pub re: f64,
+    /// Imaginary part of the centre of the view (the plane's y axis points up).
+    #[arg(
+        long,
+        value_name = "Y",
+        default_value_t = 0.0,
+        allow_negative_numbers = true
+    )]
+    pub im: f64,
+    /// Zoom factor: the view is `3 / ZOOM` plane units tall (1 shows the whole Mandelbrot set).
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    pub zoom: f64,
+    /// Counter-clockwise rotation of the view, in degrees.
+    #[arg(
+        long,
+        value_name = "DEGREES",
+        default_value_t = 0.0,
+        allow_negative_numbers = true
+    )]
+    pub rotation: f64,
+    /// Image width in pixels.
+    #[arg(long, default_value_t = 1200)]
+    pub width: u32,
+    /// Image height in pixels.
+    #[arg(long, default_value_t = 900)]
+    pub height: u32,
+    /// Samples per pixel along each axis (1 to 16), averaged for anti-aliasing.
+    #[arg(long, value_name = "N", default_value_t = 2)]
+    pub supersample: u32,
+    /// Iteration limit [default: chosen from the zoom, 256 at zoom 1].
+    #[arg(long, value_name = "N")]
+    pub iterations: Option<u32>,
+    /// The PNG file to write.
+    #[arg(long, short, value_name = "PATH", default_value = "fractal.png")]
+    pub output: PathBuf,
+}
+
+impl ViewArgs {
+    /// The centre of the view.
+    pub fn center(&self) -> Complex64 {
+        Complex64::new(self.re, self.im)
+    }
+
+    /// The viewport these options describe: [`Viewport::from_zoom`] (a window
+    /// `UNIT_SCALE / zoom` units tall), the rotation converted to radians.
+    ///
+    /// # Errors
+    /// fractal-core's [`Error`](fractal_core::Error) for a zoom that is zero, negative or not
+    /// finite, a non-finite centre or rotation, a zero or too large size, or a supersampling
+    /// factor outside `1..=16`, wrapped in a [`Context`] naming the options.
+    pub fn viewport(&self) -> Result<Viewport, Box<dyn Error>> {
+        let scale = UNIT_SCALE / self.zoom;
+        let context = |e: fractal_core::Error| {
+            Context::new(
+                format!(
+                    "invalid view (centre {}, zoom {} = a window {scale} plane units tall, \
+                     rotation {}°, {}x{} pixels, supersampling {})",
+                    self.center(),
+                    self.zoom,
+                    self.rotation,
+                    self.width,
+                    self.height,
+                    self.supersample
+                ),
+                e,
+            )
+        };
+        let view = Viewport::from_zoom(self.center(), self.zoom, self.width, self.height)
+            .and_then(|v| v.with_rotation(self.rotation.to_radians()))
+            .and_then(|v| v.with_supersample(self.supersample))
+            .map_err(context)?;
+        Ok(view)
+    }
+}
+
+/// How escape results are coloured: the palette options of the escape-time examples.
+#[derive(Clone, Debug, PartialEq, clap::Args)]
+pub struct ColourArgs {
+    /// Colour palette.
+    #[arg(
+        long,
+        default_value = "classic",
+        value_parser = PossibleValuesParser::new(Palette::NAMES)
+    )]
+    pub palette: String,
+    /// Palette cycles per iteration of the smooth iteration count.
+    #[arg(long, default_value_t = 1.0 / 64.0, allow_negative_numbers = true)]
+    pub density: f32,
+    /// Palette offset, in cycles.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub offset: f32,
+    /// Darken the exterior near the set by the distance estimate, so that the boundary is
+    /// drawn as lines about PIXELS wide [default: plain smooth colouring].
+    #[arg(long, value_name = "PIXELS", allow_negative_numbers = true)]
+    pub distance: Option<f32>,
+}
+
+impl ColourArgs {
+    /// The colouring these options describe.
+    ///
+    /// # Errors
+    /// fractal-core's [`Error::InvalidPalette`](fractal_core::Error::InvalidPalette) for an
+    /// unknown palette; an error for a non-finite density or offset, or a distance line width
+    /// that is not a positive number.
+    pub fn colouring(&self) -> Result<Colouring, Box<dyn Error>> {
+        let palette = Palette::named(&self.palette)
+            .map_err(|e| Context::new(format!("--palette {}", self.palette), e))?;
+        if !self.density.is_finite() || !self.offset.is_finite() {
+            return Err(format!(
+                "--density ({}) and --offset ({}) must be finite numbers",
+                self.density, self.offset
+            )
+            .into());
+        }
+        let mut colouring = match self.distance {
+            Some(t) if t.is_finite() && t > 0.0 => Colouring::distance(palette, t),
+            Some(t) => {
+                return Err(
+                    format!("--distance must be a positive number of pixels, got {t}").into(),
+                );
+            }
+            None => Colouring::smooth(palette),
+        };
+        colouring.density = self.density;
+        colouring.offset = self.offset;
+        Ok(colouring)
+    }
+}
+
+/// Parses the command line into `T`, after changing the default values of some of its
+/// options: `defaults` pairs an option's id (its field name, e.g. `"re"` or `"output"`) with
+/// its new default, as it would be typed on the command line. The help text shows the new
+/// defaults. Exits with clap's message on `--help` or a bad command line.
+///
+/// # Panics
+/// When an id in `defaults` names no option of `T` (a mistake in the example, not in the
+/// user's input).
+pub fn parse_with_defaults<T: clap::Parser>(defaults: &[(&'static str, &'static str)]) -> T {
+    let mut command = T::command();
+    for &(id, value) in defaults {
+        assert!(
+            command.get_arguments().any(|a| a.get_id() == id),
+            "no option `{id}` to set a default for"
+        );
+        command = command.mut_arg(id, |a| a.default_value(value));
+    }
+    let mut matches = command.clone().get_matches();
+    T::from_arg_matches_mut(&mut matches).unwrap_or_else(|e| e.format(&mut command).exit())
+}
+
+/// Parses a complex number written `RE,IM` (or just `RE`), e.g. `-0.5,0.866`.
+///
+/// # Errors
+/// A message naming the text when either part is not a number.
+pub fn parse_complex(text: &str) -> Result<Complex64, String> {
+    let number = |s: &str| {
+        s.trim().parse::<f64>().map_err(|e| {
+            format!(
+                "`{text}` is not a complex number RE,IM: `{}`: {e}",
+                s.trim()
+            )
+        })
+    };
+    match text.split_once(',') {
+        Some((re, im)) => Ok(Complex64::new(number(re)?, number(im)?)),
+        None => Ok(Complex64::new(number(text)?, 0.0)),
+    }
+}
+
+/// How long a render may run before its progress bar appears.
+pub const PROGRESS_DELAY: Duration = Duration::from_secs(1);
+
+/// Renders `fractal` in `view` with `colouring`, showing a progress bar labelled `label` on
+/// standard error if the render takes longer than [`PROGRESS_DELAY`] (and standard error is a
+/// terminal).
+///
+/// # Errors
+/// fractal-core's render errors.
+pub fn render_with_progress<F>(
+    label: &str,
+    fractal: &F,
+    view: &Viewport,
+    colouring: &Colouring,
+) -> Result<RgbaImage, fractal_core::Error>
+where
+    F: EscapeTime<f64> + Sync + ?Sized,
+{
+    let style = ProgressStyle::with_template(
+        "{prefix:>12} [{elapsed_precise}] {wide_bar} {pos}/{len} rows, {eta} left",
+    )
+    .unwrap_or_else(|_| ProgressStyle::default_bar());
+    let bar =
+        ProgressBar::with_draw_target(Some(u64::from(view.height())), ProgressDrawTarget::hidden())
+            .with_style(style)
+            .with_prefix(label.to_owned());
+    let start = Instant::now();
+    let shown = AtomicBool::new(false);
+    let progress = |_done: u32, _total: u32| {
+        if !shown.load(Ordering::Relaxed)
+            && start.elapsed() >= PROGRESS_DELAY
+            && !shown.swap(true, Ordering::Relaxed)
+        {
+            bar.set_draw_target(ProgressDrawTarget::stderr());
+        }
+        bar.inc(1);
+    };
+    let image = render_rgba_with_progress(fractal, view, colouring, &progress);
+    bar.finish_and_clear();
+    image
+}
+
+/// What [`render_png`] did.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rendered {
+    /// The iteration limit used.
+    pub iterations: u32,
+    /// Time spent rendering (without writing the file).
+    pub elapsed: Duration,
+}
+
+/// Renders `fractal` (see [`render_with_progress`]), writes the image to `path` as a PNG and
+/// prints the path, the iteration limit and the time taken.
+///
+/// # Errors
+/// fractal-core's render errors, or [`Error::Image`](fractal_core::Error::Image) (with the
+/// path) when the file cannot be written.
+pub fn render_png<F>(
+    fractal: &F,
+    view: &Viewport,
+    colouring: &Colouring,
+    path: &Path,
+) -> Result<Rendered, Box<dyn Error>>
+where
+    F: EscapeTime<f64> + Sync + ?Sized,
+{
+    let label = path
+        .file_stem()
+        .map_or_else(|| "render".to_owned(), |s| s.to_string_lossy().into_owned());
+    let iterations = render_iterations(fractal, view);
+    let start = Instant::now();
+    let image = render_with_progress(&label, fractal, view, colouring)?;
+    let elapsed = start.elapsed();
+    image
+        .save_png(path)
+        .map_err(|e| Context::new(format!("cannot write {}", path.display()), e))?;
+    println!(
+        "wrote {} ({}x{}, {} iterations, {:.2} s)",
+        path.display(),
+        image.width(),
+        image.height(),
+        iterations,
+        elapsed.as_secs_f64()
+    );
+    Ok(Rendered {
+        iterations,
+        elapsed,
+    })
+}
+
+/// A short description of a colouring: the palette name with the scheme, e.g.
+/// `classic, distance 1 px`.
+pub fn describe_colouring(palette: &str, colouring: &Colouring) -> String {
+    match colouring.scheme {
+        Scheme::Smooth => format!("{palette}, smooth, {} cycles/iteration", colouring.density),
+        Scheme::Distance { thickness } => format!(
+            "{palette}, smooth + distance shading ({thickness} px), {} cycles/iteration",
+            colouring.density
+        ),
+        Scheme::NewtonRoots { shading } => {
+            format!("hue per root, darkened by {shading} per step")
+        }
+    }
+}
