@@ -117,7 +117,8 @@ fn escape_buffers_over_the_limit_are_refused_before_allocating() {
         .unwrap()
         .with_supersample(4)
         .unwrap();
-    assert!(16 * 4096 * 4096 > MAX_ESCAPE_SAMPLES);
+    let (w, h) = view.sample_dims();
+    assert!(u64::from(w) * u64::from(h) > MAX_ESCAPE_SAMPLES);
     let m = Mandelbrot::new();
     assert!(matches!(
         render_escapes::<f64, _>(&m, &view),

@@ -123,11 +123,12 @@ fn blocks<T: Real, const N: usize, S>(
     let mut index = [0usize; N];
     let mut k = 0;
     for (i, p) in points.iter().enumerate() {
-        if let Some(inside) = job.interior {
-            if inside(Complex64::new(p.re.to_f64(), p.im.to_f64())) {
-                out[i] = Escape::bounded(job.max, zero);
-                continue;
-            }
+        if job
+            .interior
+            .is_some_and(|inside| inside(Complex64::new(p.re.to_f64(), p.im.to_f64())))
+        {
+            out[i] = Escape::bounded(job.max, zero);
+            continue;
         }
         lane_pts[k] = *p;
         index[k] = i;
