@@ -45,6 +45,16 @@ pub enum Error {
     /// An operation is not defined for this family of fractals.
     #[error("unsupported: {0}")]
     Unsupported(&'static str),
+    /// An orbit left every bounded region: an attractor whose parameters have no attractor,
+    /// or an ODE step so large that the integration blew up.
+    #[error("the orbit diverged at step {step}")]
+    Diverged {
+        /// The step at which the orbit became non-finite or left the documented bound.
+        step: u64,
+    },
+    /// Two buffers that must have the same size did not.
+    #[error("size mismatch: {0}")]
+    SizeMismatch(&'static str),
     /// Writing an image file failed.
     #[error("image output failed: {0}")]
     Image(String),

@@ -6,6 +6,7 @@
 #![doc(test(attr(deny(warnings))))]
 
 mod color;
+mod density;
 mod error;
 mod escape;
 mod quaternion;
@@ -18,6 +19,7 @@ pub use color::{
     Colouring, CosinePalette, Gradient, Palette, Rgb, Sample, Scheme, Stop, hsv, linear_to_srgb,
     srgb_to_linear, to_rgba8,
 };
+pub use density::{Histogram, ToneMap, rgb_density};
 pub use error::Error;
 pub use escape::family::{
     BurningShip, Connectedness, DEFAULT_MAX_ITERATIONS, Family, Julia, Mandelbrot, Settings,
@@ -33,7 +35,7 @@ pub use render::{
     render_escapes_with_progress, render_iterations, render_rgba, render_rgba_with_progress,
 };
 pub use simd::{SimdLevel, available_levels, simd_level, supports};
-pub use viewport::{MAX_DIMENSION, MAX_PIXELS, MAX_SUPERSAMPLE, UNIT_SCALE, Viewport};
+pub use viewport::{MAX_DIMENSION, MAX_PIXELS, MAX_SUPERSAMPLE, PixelMap, UNIT_SCALE, Viewport};
 
 /// Complex numbers, re-exported from [`num_complex`].
 pub use num_complex::{Complex, Complex32, Complex64};

@@ -25,6 +25,37 @@ pub struct RgbaImage {
 }
 
 impl RgbaImage {
+    /// An image from its bytes (`width × height × 4`, row-major RGBA).
+    ///
+    /// # Errors
+    /// [`Error::InvalidSize`] for a zero side or more than
+    /// [`MAX_PIXELS`](crate::MAX_PIXELS) pixels, [`Error::SizeMismatch`] when `data` has the
+    /// wrong length.
+    pub fn from_rgba8(width: u32, height: u32, data: Vec<u8>) -> Result<Self, Error> {
+        if width == 0 || height == 0 || u64::from(width) * u64::from(height) > crate::MAX_PIXELS {
+            return Err(Error::InvalidSize {
+                width: u64::from(width),
+                height: u64::from(height),
+                reason: "an image needs 1 to MAX_PIXELS pixels",
+            });
+        }
+        if data.len() as u64 != u64::from(width) * u64::from(height) * 4 {
+            return Err(Error::SizeMismatch(
+                "RGBA data must be width × height × 4 bytes",
+            ));
+        }
+        Ok(Self::from_parts(width, height, data))
+    }
+
+    pub(crate) fn from_parts(width: u32, height: u32, data: Vec<u8>) -> Self {
+        debug_assert_eq!(data.len(), width as usize * height as usize * 4);
+        Self {
+            width,
+            height,
+            data,
+        }
+    }
+
     /// Width in pixels.
     pub fn width(&self) -> u32 {
         self.width

@@ -195,6 +195,21 @@ impl Viewport {
         )
     }
 
+    /// The inverse map, plane point → pixel, for accumulating densities (orbits, attractors).
+    pub fn pixel_map(&self) -> PixelMap {
+        let inv = 1.0 / self.pixel_size();
+        PixelMap {
+            cx: self.center.re,
+            cy: self.center.im,
+            cos: self.cos * inv,
+            sin: self.sin * inv,
+            half_w: 0.5 * f64::from(self.width),
+            half_h: 0.5 * f64::from(self.height),
+            width: self.width,
+            height: self.height,
+        }
+    }
+
     /// An iteration limit for this zoom, used when a fractal has none set:
     /// `N = round(256·(1 + log₁₀ max(zoom, 1))^1.5)`, clamped to `[256, 2²⁰]`.
     ///
@@ -205,6 +220,54 @@ impl Viewport {
         let z = self.zoom().max(1.0);
         let n = 256.0 * (1.0 + z.log10()).powf(1.5);
         n.round().clamp(256.0, f64::from(1u32 << 20)) as u32
+    }
+}
+
+/// The map from plane points to the pixels of a [`Viewport`] (the inverse of
+/// [`Viewport::sample_point`] at one sample per pixel), precomputed for hot loops.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PixelMap {
+    cx: f64,
+    cy: f64,
+    cos: f64,
+    sin: f64,
+    half_w: f64,
+    half_h: f64,
+    width: u32,
+    height: u32,
+}
+
+impl PixelMap {
+    /// The pixel `(x, y)` containing the plane point `(re, im)`, or `None` outside the image
+    /// (NaN maps to `None`).
+    #[inline]
+    pub fn pixel(&self, re: f64, im: f64) -> Option<(u32, u32)> {
+        let (dx, dy) = (re - self.cx, im - self.cy);
+        // Rotate by −θ and scale to pixels in one step.
+        let u = dx * self.cos + dy * self.sin + self.half_w;
+        let v = self.half_h - (dy * self.cos - dx * self.sin);
+        if u >= 0.0 && v >= 0.0 && u < f64::from(self.width) && v < f64::from(self.height) {
+            Some((u as u32, v as u32))
+        } else {
+            None
+        }
+    }
+
+    /// The row-major index `y·width + x` of the pixel containing `(re, im)`, if any.
+    #[inline]
+    pub fn index(&self, re: f64, im: f64) -> Option<usize> {
+        self.pixel(re, im)
+            .map(|(x, y)| y as usize * self.width as usize + x as usize)
+    }
+
+    /// Image width in pixels.
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+
+    /// Image height in pixels.
+    pub fn height(&self) -> u32 {
+        self.height
     }
 }
 
@@ -313,6 +376,23 @@ mod tests {
             (p.re - 0.5).abs() < 1e-12 && (p.im - 1.5).abs() < 1e-12,
             "{p}"
         );
+    }
+
+    #[test]
+    fn pixel_map_inverts_the_sample_map() {
+        let v = Viewport::new(Complex64::new(0.3, -0.2), 2.0, 40, 30)
+            .unwrap()
+            .with_rotation(0.7)
+            .unwrap();
+        let map = v.pixel_map();
+        for y in 0..30 {
+            for x in 0..40 {
+                let p = v.sample_point(x, y);
+                assert_eq!(map.pixel(p.re, p.im), Some((x, y)));
+            }
+        }
+        assert_eq!(map.pixel(100.0, 0.0), None);
+        assert_eq!(map.pixel(f64::NAN, 0.0), None);
     }
 
     #[test]
