@@ -9,6 +9,7 @@ mod color;
 mod density;
 mod error;
 mod escape;
+mod iim;
 mod quaternion;
 mod real;
 mod render;
@@ -28,6 +29,10 @@ pub use escape::family::{
 pub use escape::multibrot::Multibrot;
 pub use escape::newton::{NEWTON_DEFAULT_TOLERANCE, NEWTON_MAX_DEGREE, Newton};
 pub use escape::{DEFAULT_BAILOUT, Escape, EscapeTime, MAX_ITERATIONS_LIMIT, Outcome};
+pub use iim::{
+    InverseIteration, MAX_IIM_POINTS, ModifiedInverseIteration, QuaternionInverseIteration,
+    repelling_fixed_point,
+};
 pub use quaternion::{Quaternion, Quaternion32, Quaternion64};
 pub use real::Real;
 pub use render::{
