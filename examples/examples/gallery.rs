@@ -15,7 +15,8 @@ use clap::Parser;
 use examples::Report;
 use examples::gallery::{Entry, format_complex, render_all};
 use fractal_core::{
-    BurningShip, Colouring, Complex64, Mandelbrot, Multibrot, Newton, Palette, Tricorn, Viewport,
+    BurningShip, Colouring, Complex64, Mandelbrot, ModifiedInverseIteration, Multibrot, Newton,
+    Palette, Quaternion64, QuaternionInverseIteration, ToneMap, Tricorn, Viewport,
 };
 
 /// Renders the gallery: a picture of every fractal family and an HTML page showing them.
@@ -198,7 +199,63 @@ fn entries() -> Result<Vec<Entry>, Box<dyn Error>> {
         ),
     );
 
+    entries.extend(inverse_iteration());
     Ok(entries)
+}
+
+/// Julia sets drawn by inverse iteration (issue 3).
+fn inverse_iteration() -> Vec<Entry> {
+    let mut entries = Vec::new();
+    let dendrite = Complex64::new(0.0, 1.0);
+    let cap = 24;
+    entries.push(
+        Entry::new(
+            "julia-miim",
+            "The dendrite c = i, modified inverse iteration",
+            move || {
+                let view = view(0.0, 0.0, 1.0, 1)?;
+                let h = ModifiedInverseIteration::new(dendrite, cap)?.density(&view, 50_000_000)?;
+                Ok(h.to_rgba(ToneMap::Gamma(1.5), &Palette::named("ocean")?))
+            },
+        )
+        .param(
+            "method",
+            "MIIM: depth-first walk of the preimages of ±√(z − c)",
+        )
+        .param("c", format_complex(dendrite))
+        .param("visits per pixel", cap.to_string())
+        .param("tone", "gamma 1.5, ocean")
+        .describe(
+            "For c = i the Julia set is a dendrite, a tree without interior. The walk of the \
+             preimage tree stops at pixels already visited 24 times, so the thin branches get \
+             as many points as the dense tips.",
+        ),
+    );
+    let c = Quaternion64::new(-0.2, 0.6, 0.2, 0.0);
+    let points = 10_000_000;
+    entries.push(
+        Entry::new(
+            "quaternion-iim",
+            "A quaternion Julia set by inverse iteration",
+            move || {
+                let view = view(0.0, 0.0, 1.2, 1)?;
+                let h = QuaternionInverseIteration::new(c)?
+                    .with_points(points)?
+                    .density(&view, [0, 1])?;
+                Ok(h.to_rgba(ToneMap::Log, &Palette::named("fire")?))
+            },
+        )
+        .param("method", "IIM: q ↦ ±√(q − c), random branch")
+        .param("c", format!("{c}"))
+        .param("points", points.to_string())
+        .param("projection", "(r, i) plane")
+        .param("tone", "log, fire")
+        .describe(
+            "The points of the 4D Julia set of q² + c projected on the (r, i) plane: with a \
+             j component in c the set is no longer the complex one, and its shadow fills in.",
+        ),
+    );
+    entries
 }
 
 fn main() -> Result<(), Report> {

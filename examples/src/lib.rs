@@ -8,7 +8,7 @@ use std::time::{Duration, Instant};
 
 use clap::builder::PossibleValuesParser;
 use fractal_core::{
-    Colouring, Complex64, EscapeTime, Palette, RgbaImage, Scheme, UNIT_SCALE, Viewport,
+    Colouring, Complex64, EscapeTime, Palette, RgbaImage, Scheme, ToneMap, UNIT_SCALE, Viewport,
     render_iterations, render_rgba_with_progress,
 };
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -255,8 +255,113 @@ pub fn parse_complex(text: &str) -> Result<Complex64, String> {
     }
 }
 
+/// How densities (orbit histograms, attractors, inverse iteration) become colours: the tone
+/// curve and the palette of the density examples.
+#[derive(Clone, Debug, PartialEq, clap::Args)]
+pub struct DensityArgs {
+    /// Tone curve from counts to brightness.
+    #[arg(long, default_value = "log", value_parser = PossibleValuesParser::new(["linear", "log", "gamma", "asinh"]))]
+    pub tone: String,
+    /// γ of the gamma curve (brightness (count/max)^(1/γ)).
+    #[arg(long, default_value_t = 2.2)]
+    pub gamma: f32,
+    /// Knee of the asinh curve, in counts (linear below, logarithmic above).
+    #[arg(long, default_value_t = 4.0)]
+    pub knee: f32,
+    /// Palette (one of fractal-core's named palettes), sampled by brightness.
+    #[arg(long, default_value = "fire", value_parser = PossibleValuesParser::new(Palette::NAMES))]
+    pub palette: String,
+}
+
+impl DensityArgs {
+    /// The tone curve these options name.
+    pub fn tone_map(&self) -> ToneMap {
+        match self.tone.as_str() {
+            "linear" => ToneMap::Linear,
+            "gamma" => ToneMap::Gamma(self.gamma),
+            "asinh" => ToneMap::Asinh(self.knee),
+            _ => ToneMap::Log,
+        }
+    }
+
+    /// The palette these options name.
+    ///
+    /// # Errors
+    /// An unknown palette name (clap already refuses those).
+    pub fn palette(&self) -> Result<Palette, fractal_core::Error> {
+        Palette::named(&self.palette)
+    }
+
+    /// A short description, e.g. `log tone, fire palette`.
+    pub fn describe(&self) -> String {
+        match self.tone.as_str() {
+            "gamma" => format!("gamma {} tone, {} palette", self.gamma, self.palette),
+            "asinh" => format!("asinh (knee {}) tone, {} palette", self.knee, self.palette),
+            t => format!("{t} tone, {} palette", self.palette),
+        }
+    }
+}
+
 /// How long a render may run before its progress bar appears.
 pub const PROGRESS_DELAY: Duration = Duration::from_secs(1);
+
+/// A progress bar on standard error that stays hidden until [`PROGRESS_DELAY`] has passed,
+/// so quick renders print nothing but their result. Safe to update from worker threads.
+#[derive(Debug)]
+pub struct DelayedProgress {
+    bar: ProgressBar,
+    start: Instant,
+    shown: AtomicBool,
+}
+
+impl DelayedProgress {
+    /// A hidden bar labelled `label`, counting `unit`s up to `total`.
+    pub fn new(label: &str, unit: &str, total: u64) -> Self {
+        let template = format!(
+            "{{prefix:>12}} [{{elapsed_precise}}] {{wide_bar}} {{pos}}/{{len}} {unit}, {{eta}} left"
+        );
+        let style = ProgressStyle::with_template(&template)
+            .unwrap_or_else(|_| ProgressStyle::default_bar());
+        let bar = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::hidden())
+            .with_style(style)
+            .with_prefix(label.to_owned());
+        Self {
+            bar,
+            start: Instant::now(),
+            shown: AtomicBool::new(false),
+        }
+    }
+
+    fn reveal(&self) {
+        if !self.shown.load(Ordering::Relaxed)
+            && self.start.elapsed() >= PROGRESS_DELAY
+            && !self.shown.swap(true, Ordering::Relaxed)
+        {
+            self.bar.set_draw_target(ProgressDrawTarget::stderr());
+        }
+    }
+
+    /// Advances the bar by `n`.
+    pub fn inc(&self, n: u64) {
+        self.reveal();
+        self.bar.inc(n);
+    }
+
+    /// Moves the bar to `done` of `total` (reports from several threads may arrive out of
+    /// order; the bar never moves back).
+    pub fn set(&self, done: u64, total: u64) {
+        self.reveal();
+        self.bar.set_length(total);
+        if done > self.bar.position() {
+            self.bar.set_position(done);
+        }
+    }
+
+    /// Removes the bar.
+    pub fn finish(self) {
+        self.bar.finish_and_clear();
+    }
+}
 
 /// Renders `fractal` in `view` with `colouring`, showing a progress bar labelled `label` on
 /// standard error if the render takes longer than [`PROGRESS_DELAY`] (and standard error is a
@@ -273,28 +378,36 @@ pub fn render_with_progress<F>(
 where
     F: EscapeTime<f64> + Sync + ?Sized,
 {
-    let style = ProgressStyle::with_template(
-        "{prefix:>12} [{elapsed_precise}] {wide_bar} {pos}/{len} rows, {eta} left",
-    )
-    .unwrap_or_else(|_| ProgressStyle::default_bar());
-    let bar =
-        ProgressBar::with_draw_target(Some(u64::from(view.height())), ProgressDrawTarget::hidden())
-            .with_style(style)
-            .with_prefix(label.to_owned());
-    let start = Instant::now();
-    let shown = AtomicBool::new(false);
-    let progress = |_done: u32, _total: u32| {
-        if !shown.load(Ordering::Relaxed)
-            && start.elapsed() >= PROGRESS_DELAY
-            && !shown.swap(true, Ordering::Relaxed)
-        {
-            bar.set_draw_target(ProgressDrawTarget::stderr());
-        }
-        bar.inc(1);
-    };
+    let bar = DelayedProgress::new(label, "rows", u64::from(view.height()));
+    let progress = |_done: u32, _total: u32| bar.inc(1);
     let image = render_rgba_with_progress(fractal, view, colouring, &progress);
-    bar.finish_and_clear();
+    bar.finish();
     image
+}
+
+/// Writes `image` to `path` as a PNG and prints what was written and how long `start` ago the
+/// render began.
+///
+/// # Errors
+/// The file cannot be written.
+pub fn save_png(
+    image: &RgbaImage,
+    path: &Path,
+    what: &str,
+    start: Instant,
+) -> Result<(), Box<dyn Error>> {
+    let elapsed = start.elapsed();
+    image
+        .save_png(path)
+        .map_err(|e| Context::new(format!("cannot write {}", path.display()), e))?;
+    println!(
+        "wrote {} ({}x{}, {what}, {:.2} s)",
+        path.display(),
+        image.width(),
+        image.height(),
+        elapsed.as_secs_f64()
+    );
+    Ok(())
 }
 
 /// What [`render_png`] did.

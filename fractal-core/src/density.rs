@@ -9,6 +9,10 @@ use crate::render::RgbaImage;
 use crate::viewport::{MAX_DIMENSION, MAX_PIXELS};
 use crate::{Error, Viewport};
 
+/// A progress callback of the density renders: called with (work done, work in all), in
+/// samples or points, possibly from several threads and so not always in order.
+pub type DensityProgress<'a> = &'a (dyn Fn(u64, u64) + Sync);
+
 /// A width × height grid of visit counts (saturating at `u32::MAX`).
 ///
 /// ```

@@ -103,7 +103,7 @@ impl<T: Real> Escape<T> {
     ///
     /// By the Koebe ¼ theorem applied to the Böttcher map of the complement of the set
     /// (Milnor, "Self-similarity and hairiness in the Mandelbrot set", 1989; Peitgen & Saupe,
-    /// *The Science of Fractal Images*, 1988, §4.2), the true distance `d` from a point close
+    /// *The Science of Fractal Images*, 1988, ch. 4), the true distance `d` from a point close
     /// to the set satisfies `DE/4 ≤ d ≤ DE` for this `DE`, in the limit of a large escape radius.
     /// Half of it, `|z| ln|z| / |z'|`, is the other form found in the literature: it is the
     /// geometric mean of the two bounds.

@@ -4,7 +4,7 @@
 //! Forward iteration of `z ↦ z² + c` is repelled from the Julia set; its inverse
 //! `z ↦ ±√(z − c)` is attracted to it. Following one random branch at each step gives a
 //! sequence that fills the Julia set with the distribution of its balanced (harmonic) measure
-//! (Peitgen & Saupe, *The Science of Fractal Images*, 1988, §2.8; Brolin 1965), which is why
+//! (Peitgen & Saupe (eds.), *The Science of Fractal Images*, 1988, ch. 4; Brolin 1965), which is why
 //! thin parts, rarely visited by that measure, stay faint. The modified method instead walks
 //! the whole tree of preimages and stops at a branch once its pixel has been visited enough.
 
@@ -12,7 +12,7 @@ use num_complex::Complex64;
 use rand::{RngExt, SeedableRng};
 use rand_pcg::Pcg64Mcg;
 
-use crate::{Error, Histogram, Quaternion64, Viewport};
+use crate::{DensityProgress, Error, Histogram, Quaternion64, Viewport};
 
 /// Largest number of points one inverse-iteration run produces (2⁴⁰).
 pub const MAX_IIM_POINTS: u64 = 1 << 40;
@@ -123,15 +123,45 @@ impl InverseIteration {
 
     /// The density of the points over `view`, one bin per pixel.
     pub fn density(&self, view: &Viewport) -> Histogram {
-        let mut h = Histogram::for_view(view);
-        let map = view.pixel_map();
-        for z in self.points() {
-            if let Some(i) = map.index(z.re, z.im) {
-                h.increment_index(i);
-            }
-        }
-        h
+        self.density_with_progress(view, &|_, _| {})
     }
+
+    /// [`density`](Self::density), calling `progress(points done, points in all)` every
+    /// [`PROGRESS_CHUNK`] points.
+    pub fn density_with_progress(
+        &self,
+        view: &Viewport,
+        progress: DensityProgress<'_>,
+    ) -> Histogram {
+        let map = view.pixel_map();
+        accumulate(self.points(), self.points, view, progress, |z| {
+            map.index(z.re, z.im)
+        })
+    }
+}
+
+/// How many points pass between two progress reports.
+pub const PROGRESS_CHUNK: u64 = 1 << 16;
+
+/// Adds every point's bin (if any) to a histogram over `view`, reporting progress.
+fn accumulate<P>(
+    points: impl Iterator<Item = P>,
+    total: u64,
+    view: &Viewport,
+    progress: DensityProgress<'_>,
+    bin: impl Fn(&P) -> Option<usize>,
+) -> Histogram {
+    let mut h = Histogram::for_view(view);
+    for (n, p) in points.enumerate() {
+        if let Some(i) = bin(&p) {
+            h.increment_index(i);
+        }
+        let done = n as u64 + 1;
+        if done.is_multiple_of(PROGRESS_CHUNK) || done == total {
+            progress(done, total);
+        }
+    }
+    h
 }
 
 /// One inverse step `±√(z − c)`: the principal root, negated when `negate`.
@@ -143,7 +173,7 @@ fn inverse_step(z: Complex64, c: Complex64, negate: bool) -> Complex64 {
 
 /// The modified inverse iteration method (MIIM): a depth-first walk of the tree of preimages
 /// that stops expanding a branch when its pixel already holds `max_visits` points
-/// (Peitgen & Saupe, *The Science of Fractal Images*, 1988, §2.8.2, "MIIM").
+/// (MIIM; Peitgen & Saupe (eds.), *The Science of Fractal Images*, 1988, ch. 4).
 ///
 /// The plain method samples the balanced measure, which leaves the thin arms of a Julia set
 /// almost empty; capping the visits per pixel spends the work evenly over the set, so every
@@ -313,6 +343,20 @@ impl QuaternionInverseIteration {
     /// # Errors
     /// [`Error::OutOfRange`] for an axis index above 3.
     pub fn density(&self, view: &Viewport, axes: [usize; 2]) -> Result<Histogram, Error> {
+        self.density_with_progress(view, axes, &|_, _| {})
+    }
+
+    /// [`density`](Self::density), calling `progress(points done, points in all)` every
+    /// [`PROGRESS_CHUNK`] points.
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] for an axis index above 3.
+    pub fn density_with_progress(
+        &self,
+        view: &Viewport,
+        axes: [usize; 2],
+        progress: DensityProgress<'_>,
+    ) -> Result<Histogram, Error> {
         if let Some(&bad) = axes.iter().find(|&&a| a > 3) {
             return Err(Error::OutOfRange {
                 name: "axis",
@@ -320,15 +364,17 @@ impl QuaternionInverseIteration {
                 expected: "0 (r), 1 (i), 2 (j) or 3 (k)",
             });
         }
-        let mut h = Histogram::for_view(view);
         let map = view.pixel_map();
-        for q in self.points() {
-            let v = q.to_array();
-            if let Some(i) = map.index(v[axes[0]], v[axes[1]]) {
-                h.increment_index(i);
-            }
-        }
-        Ok(h)
+        Ok(accumulate(
+            self.points(),
+            self.points,
+            view,
+            progress,
+            |q| {
+                let v = q.to_array();
+                map.index(v[axes[0]], v[axes[1]])
+            },
+        ))
     }
 }
 

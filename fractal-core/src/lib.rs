@@ -20,7 +20,7 @@ pub use color::{
     Colouring, CosinePalette, Gradient, Palette, Rgb, Sample, Scheme, Stop, hsv, linear_to_srgb,
     srgb_to_linear, to_rgba8,
 };
-pub use density::{Histogram, ToneMap, rgb_density};
+pub use density::{DensityProgress, Histogram, ToneMap, rgb_density};
 pub use error::Error;
 pub use escape::family::{
     BurningShip, Connectedness, DEFAULT_MAX_ITERATIONS, Family, Julia, Mandelbrot, Settings,
@@ -30,8 +30,8 @@ pub use escape::multibrot::Multibrot;
 pub use escape::newton::{NEWTON_DEFAULT_TOLERANCE, NEWTON_MAX_DEGREE, Newton};
 pub use escape::{DEFAULT_BAILOUT, Escape, EscapeTime, MAX_ITERATIONS_LIMIT, Outcome};
 pub use iim::{
-    InverseIteration, MAX_IIM_POINTS, ModifiedInverseIteration, QuaternionInverseIteration,
-    repelling_fixed_point,
+    InverseIteration, MAX_IIM_POINTS, ModifiedInverseIteration, PROGRESS_CHUNK,
+    QuaternionInverseIteration, repelling_fixed_point,
 };
 pub use quaternion::{Quaternion, Quaternion32, Quaternion64};
 pub use real::Real;
