@@ -15,8 +15,9 @@ use clap::Parser;
 use examples::Report;
 use examples::gallery::{Entry, format_complex, render_all};
 use fractal_core::{
-    BurningShip, Colouring, Complex64, Mandelbrot, ModifiedInverseIteration, Multibrot, Newton,
-    Palette, Quaternion64, QuaternionInverseIteration, ToneMap, Tricorn, Viewport,
+    AttractorSampling, BurningShip, Clifford, Colouring, Complex64, Lorenz, Mandelbrot,
+    ModifiedInverseIteration, Multibrot, Newton, Palette, Quaternion64, QuaternionInverseIteration,
+    ToneMap, Tricorn, Viewport, render_attractor,
 };
 
 /// Renders the gallery: a picture of every fractal family and an HTML page showing them.
@@ -200,6 +201,7 @@ fn entries() -> Result<Vec<Entry>, Box<dyn Error>> {
     );
 
     entries.extend(inverse_iteration());
+    entries.extend(attractors());
     Ok(entries)
 }
 
@@ -256,6 +258,63 @@ fn inverse_iteration() -> Vec<Entry> {
         ),
     );
     entries
+}
+
+/// Strange attractors as densities (issue 3).
+fn attractors() -> Vec<Entry> {
+    let sampling = || {
+        AttractorSampling::default()
+            .with_orbits(64)
+            .and_then(|s| s.with_points_per_orbit(400_000))
+    };
+    let clifford = Clifford::default();
+    let lorenz = Lorenz::default();
+    vec![
+        Entry::new("clifford", "A Clifford attractor", move || {
+            let view = Viewport::new(Complex64::new(-0.2, 0.0), 4.2, WIDTH, HEIGHT)?;
+            let palette = Palette::named("fire")?;
+            Ok(render_attractor(
+                &clifford,
+                &view,
+                &sampling()?,
+                ToneMap::Log,
+                &palette,
+            )?)
+        })
+        .param(
+            "map",
+            "x' = sin(a y) + c cos(a x), y' = sin(b x) + d cos(b y)",
+        )
+        .param(
+            "a, b, c, d",
+            format!(
+                "{}, {}, {}, {}",
+                clifford.a(),
+                clifford.b(),
+                clifford.c(),
+                clifford.d()
+            ),
+        )
+        .param("points", "64 orbits × 400 000")
+        .param("tone", "log, fire")
+        .describe("Clifford Pickover's map with the classic parameters, as a log density."),
+        Entry::new("lorenz", "The Lorenz attractor", move || {
+            let view = Viewport::new(Complex64::new(0.0, 25.0), 55.0, WIDTH, HEIGHT)?;
+            let palette = Palette::named("ocean")?;
+            Ok(render_attractor(
+                &lorenz,
+                &view,
+                &sampling()?,
+                ToneMap::Gamma(2.2),
+                &palette,
+            )?)
+        })
+        .param("system", "σ = 10, ρ = 28, β = 8/3, RK4")
+        .param("projection", "(x, z)")
+        .param("points", "64 orbits × 400 000")
+        .param("tone", "gamma 2.2, ocean")
+        .describe("The butterfly of Lorenz (1963), integrated with classical Runge–Kutta."),
+    ]
 }
 
 fn main() -> Result<(), Report> {

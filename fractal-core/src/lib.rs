@@ -5,6 +5,7 @@
 #![cfg_attr(docsrs, feature(doc_cfg))]
 #![doc(test(attr(deny(warnings))))]
 
+mod attractor;
 mod color;
 mod density;
 mod error;
@@ -16,6 +17,12 @@ mod render;
 mod simd;
 mod viewport;
 
+pub use attractor::{
+    ATTRACTOR_ESCAPE_RADIUS, ATTRACTOR_LANES, ATTRACTOR_TANGENT_STEP, Attractor, AttractorSampling,
+    AttractorState, BoxCount, BoxCounting, Clifford, DeJong, Henon, Lorenz, Orbit,
+    TRIG_PARAMETER_LIMIT, accumulate_attractor, attractor_histogram, box_counting_dimension,
+    lyapunov_exponent, lyapunov_spectrum, render_attractor, render_attractor_with_progress,
+};
 pub use color::{
     Colouring, CosinePalette, Gradient, Palette, Rgb, Sample, Scheme, Stop, hsv, linear_to_srgb,
     srgb_to_linear, to_rgba8,
