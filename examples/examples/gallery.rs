@@ -15,9 +15,9 @@ use clap::Parser;
 use examples::Report;
 use examples::gallery::{Entry, format_complex, render_all};
 use fractal_core::{
-    AttractorSampling, BurningShip, Clifford, Colouring, Complex64, Lorenz, Mandelbrot,
-    ModifiedInverseIteration, Multibrot, Newton, Palette, Quaternion64, QuaternionInverseIteration,
-    ToneMap, Tricorn, Viewport, render_attractor,
+    AttractorSampling, Buddhabrot, BurningShip, Clifford, Colouring, Complex64, Lorenz, Mandelbrot,
+    ModifiedInverseIteration, Multibrot, Nebulabrot, Newton, Palette, Quaternion64,
+    QuaternionInverseIteration, ToneMap, Tricorn, Viewport, render_attractor,
 };
 
 /// Renders the gallery: a picture of every fractal family and an HTML page showing them.
@@ -202,6 +202,7 @@ fn entries() -> Result<Vec<Entry>, Box<dyn Error>> {
 
     entries.extend(inverse_iteration());
     entries.extend(attractors());
+    entries.extend(orbit_densities());
     Ok(entries)
 }
 
@@ -258,6 +259,44 @@ fn inverse_iteration() -> Vec<Entry> {
         ),
     );
     entries
+}
+
+/// The Buddhabrot family (issue 3): densities of Mandelbrot orbits, rotated a quarter turn.
+fn orbit_densities() -> Vec<Entry> {
+    let samples = 20_000_000;
+    let view = || -> Result<Viewport, fractal_core::Error> {
+        Viewport::new(Complex64::new(-0.4, 0.0), 2.8, HEIGHT, HEIGHT)?
+            .with_rotation(std::f64::consts::FRAC_PI_2)
+    };
+    let base = move || -> Result<Buddhabrot, fractal_core::Error> {
+        Buddhabrot::new(view()?)
+            .with_samples(samples)?
+            .with_seed(1)
+            .with_iterations(20, 1000)
+    };
+    vec![
+        Entry::new("buddhabrot", "The Buddhabrot", move || {
+            Ok(base()?.render(ToneMap::Gamma(2.2), &Palette::named("grey")?))
+        })
+        .param("orbits", "escaping, 20 ≤ n ≤ 1000")
+        .param("samples", "20 000 000 uniform in [−2, 2]²")
+        .param("tone", "gamma 2.2, grey")
+        .describe(
+            "Every escaping orbit of z ↦ z² + c adds its points to a histogram: the density \
+             of the orbits, not of the parameters, traces the figure of a seated Buddha.",
+        ),
+        Entry::new("nebulabrot", "The Nebulabrot", move || {
+            Ok(Nebulabrot::new_with_limits(base()?, [5000, 500, 50])?
+                .render(ToneMap::Gamma(2.2))?)
+        })
+        .param(
+            "orbits",
+            "escaping, limits 5000 / 500 / 50 into red / green / blue",
+        )
+        .param("samples", "20 000 000 uniform in [−2, 2]²")
+        .param("tone", "gamma 2.2 per channel")
+        .describe("Three Buddhabrots of the same samples with three iteration limits, as RGB."),
+    ]
 }
 
 /// Strange attractors as densities (issue 3).

@@ -6,6 +6,7 @@
 #![doc(test(attr(deny(warnings))))]
 
 mod attractor;
+mod buddhabrot;
 mod color;
 mod density;
 mod error;
@@ -22,6 +23,11 @@ pub use attractor::{
     AttractorState, BoxCount, BoxCounting, Clifford, DeJong, Henon, Lorenz, Orbit,
     TRIG_PARAMETER_LIMIT, accumulate_attractor, attractor_histogram, box_counting_dimension,
     lyapunov_exponent, lyapunov_spectrum, render_attractor, render_attractor_with_progress,
+};
+pub use buddhabrot::{
+    BUDDHABROT_CHUNK, Buddhabrot, BuddhabrotDensity, DEFAULT_BUDDHABROT_ITERATIONS,
+    DEFAULT_BUDDHABROT_SAMPLES, DensityStats, MAX_CHAIN_LENGTH, Metropolis,
+    NEBULABROT_CLASSIC_LIMITS, Nebulabrot, NebulabrotDensity, Orbits, Sampling,
 };
 pub use color::{
     Colouring, CosinePalette, Gradient, Palette, Rgb, Sample, Scheme, Stop, hsv, linear_to_srgb,
