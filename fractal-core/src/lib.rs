@@ -9,8 +9,10 @@ mod attractor;
 mod buddhabrot;
 mod color;
 mod density;
+mod distance;
 mod error;
 mod escape;
+mod fractal3d;
 mod iim;
 mod quaternion;
 mod real;
@@ -34,6 +36,7 @@ pub use color::{
     srgb_to_linear, to_rgba8,
 };
 pub use density::{DensityProgress, Histogram, ToneMap, rgb_density};
+pub use distance::{DistanceBound, DistanceEstimator, Estimate};
 pub use error::Error;
 pub use escape::family::{
     BurningShip, Connectedness, DEFAULT_MAX_ITERATIONS, Family, Julia, Mandelbrot, Settings,
@@ -42,6 +45,10 @@ pub use escape::family::{
 pub use escape::multibrot::Multibrot;
 pub use escape::newton::{NEWTON_DEFAULT_TOLERANCE, NEWTON_MAX_DEGREE, Newton};
 pub use escape::{DEFAULT_BAILOUT, Escape, EscapeTime, MAX_ITERATIONS_LIMIT, Outcome};
+pub use fractal3d::{
+    FoldPlane, JuliaPower, Kifs, KifsShape, MAX_BAILOUT_3D, MAX_FOLD_PLANES, Mandelbox, Mandelbulb,
+    QuaternionJulia,
+};
 pub use iim::{
     InverseIteration, MAX_IIM_POINTS, ModifiedInverseIteration, PROGRESS_CHUNK,
     QuaternionInverseIteration, repelling_fixed_point,
