@@ -93,8 +93,8 @@ fn all(c: &mut Criterion) {
     bench_one(c, "mandelbulb", Mandelbulb::default());
     bench_one(
         c,
-        "mandelbulb_strict",
-        Mandelbulb::default().with_strict_derivative(true),
+        "mandelbulb_white_nylander",
+        Mandelbulb::default().with_strict_derivative(false),
     );
     bench_one(c, "mandelbox", Mandelbox::default());
     bench_one(c, "menger", Kifs::menger_sponge());

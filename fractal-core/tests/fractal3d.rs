@@ -244,7 +244,7 @@ proptest! {
 proptest! {
     #![proptest_config(config(80, 0xb01b))]
 
-    /// With the strict derivative: no overstep in 2000 calibration rays (worst ratio 0.98),
+    /// With the strict derivative (the default): no overstep in 2000 calibration rays (worst ratio 0.98),
     /// no slack. With White and Nylander's derivative the estimate is known to overshoot
     /// near the z axis (see `Mandelbulb::with_strict_derivative`): in 2000 calibration rays
     /// 8 of 262 591 steps passed the first inside sample, by up to 8·10⁻⁴, the worst ratio
@@ -252,8 +252,8 @@ proptest! {
     #[test]
     fn mandelbulb_marching_never_passes_the_surface(ray in ray_strategy(1.5, 1.0)) {
         let bulb = Mandelbulb::default();
-        march_ray(&bulb.with_strict_derivative(true), ray, 3.0, 5e-4, 1.0)?;
-        march_ray(&bulb, ray, 3.0, 5e-4, 8.0)?;
+        march_ray(&bulb, ray, 3.0, 5e-4, 1.0)?;
+        march_ray(&bulb.with_strict_derivative(false), ray, 3.0, 5e-4, 8.0)?;
     }
 }
 

@@ -29,9 +29,10 @@ const MAX_POWER: f64 = 64.0;
 /// the potential estimate of White and Nylander 2009, `½ ln r · r / dr`, measured from the
 /// `N`-th level set; see [`QuaternionJulia`](crate::QuaternionJulia) for why), at least
 /// `|p| − ρ`, and 0 at points that did not escape. An *exterior* bound, and an approximate
-/// one: the triplex power is not holomorphic, so no Koebe bound holds, and the default
-/// running derivative underestimates the stretching near the `z` axis (see
-/// [`with_strict_derivative`](Self::with_strict_derivative)).
+/// one: the triplex power is not holomorphic, so no Koebe bound holds. The default running
+/// derivative bounds the stretching of the map in every direction, so rays marched by the
+/// estimate do not overstep; White and Nylander's cheaper one underestimates it near the `z`
+/// axis (see [`with_strict_derivative`](Self::with_strict_derivative)).
 ///
 /// # Bounding sphere
 ///
@@ -80,7 +81,7 @@ impl Default for Mandelbulb {
             iterations: Self::DEFAULT_ITERATIONS,
             requested_bailout: Self::DEFAULT_BAILOUT,
             bailout: 0.0,
-            strict: false,
+            strict: true,
             bounding: 0.0,
             early_out: 0.0,
         }
@@ -139,16 +140,18 @@ impl Mandelbulb {
         .derive())
     }
 
-    /// Chooses the running derivative: `false` (default) for White and Nylander's
-    /// `dr ← n rⁿ⁻¹ dr + 1`, `true` for `dr ← n rⁿ⁻¹ max(1, |sin nθ| / sin θ) dr + 1`.
+    /// Chooses the running derivative: `true` (default) for
+    /// `dr ← n rⁿ⁻¹ max(1, |sin nθ| / sin θ) dr + 1`, `false` for White and Nylander's
+    /// `dr ← n rⁿ⁻¹ dr + 1`.
     ///
     /// The triplex power stretches by `n rⁿ⁻¹` along `r` and `θ` but by
     /// `n rⁿ⁻¹ |sin nθ| / sin θ` along `φ` (up to `n` times more near the `z` axis), so only
     /// the second form bounds the norm of the Jacobian of `p ↦ zₖ`. With it the estimate is
     /// smaller near the poles and rays take more steps (sphere tracing to a hit threshold of
     /// 10⁻⁴ took 1.25 times as long in the benchmark; converging to 10⁻¹⁰ took 7 times as many
-    /// steps), but no ray of the tests overstepped. With the default, rare rays overstep the
-    /// membership surface, by up to about 2·10⁻³ in the tests.
+    /// steps), but no ray of the tests overstepped. With White and Nylander's form, rare rays
+    /// overstep the membership surface, by up to about 2·10⁻³ in the tests: choose it for
+    /// speed when a rare overshoot is acceptable.
     #[must_use]
     pub fn with_strict_derivative(self, strict: bool) -> Self {
         Self { strict, ..self }
