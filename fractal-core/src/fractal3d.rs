@@ -54,6 +54,49 @@
 
 use crate::{Error, MAX_ITERATIONS_LIMIT, Real};
 
+/// The [`DistanceEstimator`] impl shared by the escape-time fractals, whose `prepared::<T>()`
+/// value evaluates a point to `(Estimate, escaped)` and whose `bounding` field is the proven
+/// bounding radius.
+macro_rules! escape_time_estimator {
+    ($ty:ty, $contains:literal) => {
+        impl<T: Real> DistanceEstimator<T> for $ty {
+            #[inline]
+            fn distance(&self, p: [T; 3]) -> T {
+                self.prepared().eval(p).0.distance
+            }
+
+            #[inline]
+            fn estimate(&self, p: [T; 3]) -> Estimate<T> {
+                self.prepared().eval(p).0
+            }
+
+            fn distance_batch(&self, points: &[[T; 3]], out: &mut [T]) -> usize {
+                let pp = self.prepared::<T>();
+                let n = points.len().min(out.len());
+                for (p, o) in points.iter().zip(out.iter_mut()) {
+                    *o = pp.eval(*p).0.distance;
+                }
+                n
+            }
+
+            #[doc = $contains]
+            #[inline]
+            fn contains(&self, p: [T; 3]) -> bool {
+                !self.prepared().eval(p).1
+            }
+
+            fn bound(&self) -> DistanceBound {
+                DistanceBound::Exterior
+            }
+
+            fn bounding_radius(&self) -> Option<T> {
+                Some(T::from_f64(self.bounding))
+            }
+        }
+    };
+}
+use escape_time_estimator;
+
 mod julia;
 mod kifs;
 mod mandelbox;

@@ -191,14 +191,18 @@ pub(crate) use settings_builders;
 /// Implements [`EscapeTime`] for a parameter-plane family.
 macro_rules! parameter_plane {
     ($ty:ident) => {
-        impl<T: Real> EscapeTime<T> for $ty {
-            fn escape_with(&self, point: Complex<T>, max_iterations: u32) -> Escape<T> {
+        impl<T: $crate::Real> $crate::EscapeTime<T> for $ty {
+            fn escape_with(
+                &self,
+                point: $crate::Complex<T>,
+                max_iterations: u32,
+            ) -> $crate::Escape<T> {
                 $crate::escape::family::escape_parameter(self, point, max_iterations)
             }
             fn escape_batch_with(
                 &self,
-                points: &[Complex<T>],
-                out: &mut [Escape<T>],
+                points: &[$crate::Complex<T>],
+                out: &mut [$crate::Escape<T>],
                 max_iterations: u32,
             ) -> usize {
                 $crate::escape::family::batch_parameter(self, points, out, max_iterations)
@@ -210,11 +214,12 @@ macro_rules! parameter_plane {
                 T::from_f64(self.settings.bailout.max(2.0))
             }
             fn degree(&self) -> Option<T> {
-                Family::degree(self).map(T::from_f64)
+                $crate::Family::degree(self).map(T::from_f64)
             }
         }
     };
 }
+pub(crate) use parameter_plane;
 
 pub(crate) fn escape_parameter<T: Real, F: Family>(
     f: &F,

@@ -1,11 +1,9 @@
 //! Multibrot sets `z ↦ z^d + c` for real (also negative) powers `d`.
 
-use num_complex::{Complex, Complex64};
+use num_complex::Complex64;
 
-use super::family::{
-    Family, Julia, Settings, batch_parameter, escape_parameter, settings_builders,
-};
-use super::{Escape, EscapeTime, lanes};
+use super::family::{Family, Julia, Settings, parameter_plane, settings_builders};
+use super::lanes;
 use crate::{Error, Real, error::finite};
 
 /// Largest power handled by repeated multiplication; larger integer powers and non-integer
@@ -72,28 +70,7 @@ impl Default for Multibrot {
 
 settings_builders!(Multibrot);
 
-impl<T: Real> EscapeTime<T> for Multibrot {
-    fn escape_with(&self, point: Complex<T>, max_iterations: u32) -> Escape<T> {
-        escape_parameter(self, point, max_iterations)
-    }
-    fn escape_batch_with(
-        &self,
-        points: &[Complex<T>],
-        out: &mut [Escape<T>],
-        max_iterations: u32,
-    ) -> usize {
-        batch_parameter(self, points, out, max_iterations)
-    }
-    fn iteration_limit(&self) -> Option<u32> {
-        self.settings.max_iterations
-    }
-    fn bailout(&self) -> T {
-        T::from_f64(self.settings.bailout.max(2.0))
-    }
-    fn degree(&self) -> Option<T> {
-        Family::degree(self).map(T::from_f64)
-    }
-}
+parameter_plane!(Multibrot);
 
 #[inline(always)]
 fn mul<T: Real>([a, b]: [T; 2], [c, d]: [T; 2]) -> [T; 2] {

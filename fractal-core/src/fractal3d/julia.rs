@@ -356,37 +356,7 @@ impl<T: Real> Prepared<T> {
     }
 }
 
-impl<T: Real> DistanceEstimator<T> for QuaternionJulia {
-    #[inline]
-    fn distance(&self, p: [T; 3]) -> T {
-        self.prepared().eval(p).0.distance
-    }
-
-    #[inline]
-    fn estimate(&self, p: [T; 3]) -> Estimate<T> {
-        self.prepared().eval(p).0
-    }
-
-    fn distance_batch(&self, points: &[[T; 3]], out: &mut [T]) -> usize {
-        let pp = self.prepared::<T>();
-        let n = points.len().min(out.len());
-        for (p, o) in points.iter().zip(out.iter_mut()) {
-            *o = pp.eval(*p).0.distance;
-        }
-        n
-    }
-
-    /// The escape test: `|qₙ| ≤ R` for `n = 0 … N`.
-    #[inline]
-    fn contains(&self, p: [T; 3]) -> bool {
-        !self.prepared().eval(p).1
-    }
-
-    fn bound(&self) -> DistanceBound {
-        DistanceBound::Exterior
-    }
-
-    fn bounding_radius(&self) -> Option<T> {
-        Some(T::from_f64(self.bounding))
-    }
-}
+super::escape_time_estimator!(
+    QuaternionJulia,
+    "The escape test: `|qₙ| ≤ R` for `n = 0 … N`."
+);
