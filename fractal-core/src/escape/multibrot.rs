@@ -19,7 +19,7 @@ const MAX_EXACT_POWER: f64 = 64.0;
 /// The derivative is `d z^(d−1) dz + 1`.
 ///
 /// For `d > 1` the smooth count uses degree `d`; for `d ≤ 1` there is no superattracting
-/// point at infinity and [`EscapeTime::degree`] is `None`. For negative powers, orbits
+/// point at infinity and [`EscapeTime::degree`](crate::EscapeTime::degree) is `None`. For negative powers, orbits
 /// through 0 jump to infinity and count as escaped.
 ///
 /// ```
