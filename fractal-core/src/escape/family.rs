@@ -300,67 +300,94 @@ pub fn in_main_cardioid_or_bulb(c: Complex64) -> bool {
     xb * xb + y2 <= 0.0625
 }
 
-/// The Mandelbrot set: `z ↦ z² + c` from `z₀ = 0`, over the parameter plane of `c`.
-///
-/// ```
-/// use fractal_core::{Complex64, EscapeTime, Mandelbrot};
-/// let m = Mandelbrot::new().with_max_iterations(500)?;
-/// assert!(!EscapeTime::<f64>::escape(&m, Complex64::new(-1.0, 0.0)).escaped());
-/// assert!(EscapeTime::<f64>::escape(&m, Complex64::new(0.5, 0.5)).escaped());
-/// # Ok::<(), fractal_core::Error>(())
-/// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Mandelbrot {
-    settings: Settings,
-}
-
-impl Mandelbrot {
-    /// The Mandelbrot set with default settings (automatic iteration limit, radius
-    /// [`DEFAULT_BAILOUT`], derivative and interior shortcuts on).
-    pub fn new() -> Self {
-        Self {
-            settings: Settings::default(),
+/// Defines a quadratic parameter-plane family: the struct with its [`Settings`], `new`,
+/// `Default`, the `with_*` builders, [`EscapeTime`] and [`Family`] with the given step.
+macro_rules! quadratic_family {
+    (
+        $(#[$doc:meta])*
+        $ty:ident {
+            new: $new_doc:literal,
+            step: $step:path,
+            connectedness_by_critical_orbit: $connected:expr,
+            interior_test: $interior:expr,
+            kernel: $kernel:expr $(,)?
         }
-    }
-}
-settings_builders!(Mandelbrot);
+    ) => {
+        $(#[$doc])*
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct $ty {
+            settings: Settings,
+        }
 
-impl Default for Mandelbrot {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-parameter_plane!(Mandelbrot);
+        impl $ty {
+            #[doc = $new_doc]
+            pub fn new() -> Self {
+                Self {
+                    settings: Settings::default(),
+                }
+            }
+        }
 
-impl Family for Mandelbrot {
-    #[inline(always)]
-    fn step<T: Real>(
-        &self,
-        z: [T; 2],
-        dz: [T; 2],
-        c: [T; 2],
-        dc: T,
-        derivative: bool,
-    ) -> ([T; 2], [T; 2]) {
-        quadratic_step(z, dz, c, dc, derivative)
-    }
-    fn settings(&self) -> &Settings {
-        &self.settings
-    }
-    fn settings_mut(&mut self) -> &mut Settings {
-        &mut self.settings
-    }
-    fn degree(&self) -> Option<f64> {
-        Some(2.0)
-    }
-    fn critical_orbit_decides_connectedness(&self) -> bool {
-        true
-    }
-    fn interior_test(&self) -> Option<fn(Complex64) -> bool> {
-        Some(in_main_cardioid_or_bulb)
-    }
-    fn lane_kernel(&self) -> Option<lanes::Kernel> {
-        Some(lanes::Kernel::Quadratic)
+        settings_builders!($ty);
+        parameter_plane!($ty);
+
+        impl Default for $ty {
+            fn default() -> Self {
+                Self::new()
+            }
+        }
+
+        impl Family for $ty {
+            #[inline(always)]
+            fn step<T: Real>(
+                &self,
+                z: [T; 2],
+                dz: [T; 2],
+                c: [T; 2],
+                dc: T,
+                derivative: bool,
+            ) -> ([T; 2], [T; 2]) {
+                $step(z, dz, c, dc, derivative)
+            }
+            fn settings(&self) -> &Settings {
+                &self.settings
+            }
+            fn settings_mut(&mut self) -> &mut Settings {
+                &mut self.settings
+            }
+            fn degree(&self) -> Option<f64> {
+                Some(2.0)
+            }
+            fn critical_orbit_decides_connectedness(&self) -> bool {
+                $connected
+            }
+            fn interior_test(&self) -> Option<fn(Complex64) -> bool> {
+                $interior
+            }
+            fn lane_kernel(&self) -> Option<lanes::Kernel> {
+                Some($kernel)
+            }
+        }
+    };
+}
+
+quadratic_family! {
+    /// The Mandelbrot set: `z ↦ z² + c` from `z₀ = 0`, over the parameter plane of `c`.
+    ///
+    /// ```
+    /// use fractal_core::{Complex64, EscapeTime, Mandelbrot};
+    /// let m = Mandelbrot::new().with_max_iterations(500)?;
+    /// assert!(!EscapeTime::<f64>::escape(&m, Complex64::new(-1.0, 0.0)).escaped());
+    /// assert!(EscapeTime::<f64>::escape(&m, Complex64::new(0.5, 0.5)).escaped());
+    /// # Ok::<(), fractal_core::Error>(())
+    /// ```
+    Mandelbrot {
+        new: "The Mandelbrot set with default settings (automatic iteration limit, radius \
+              [`DEFAULT_BAILOUT`], derivative and interior shortcuts on).",
+        step: quadratic_step,
+        connectedness_by_critical_orbit: true,
+        interior_test: Some(in_main_cardioid_or_bulb),
+        kernel: lanes::Kernel::Quadratic,
     }
 }
 
@@ -382,61 +409,20 @@ pub(crate) fn quadratic_step<T: Real>(
     ([x * x - y * y + cx, (x + x) * y + cy], d)
 }
 
-/// The Burning Ship: `z ↦ (|Re z| + i|Im z|)² + c` (Michelitsch & Rössler, 1992).
-///
-/// The image is not flipped: the "ship" appears upside down in a y-up plane, as in the
-/// original paper. On the real axis the map is `x ↦ x² + c`, so the set meets the real axis
-/// in `[−2, ¼]` as the Mandelbrot set does. `dz` is the Jacobian of the map applied to the
-/// real direction; the distance estimate built from it is a heuristic for this
-/// non-holomorphic map.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct BurningShip {
-    settings: Settings,
-}
-
-impl BurningShip {
-    /// The Burning Ship with default settings.
-    pub fn new() -> Self {
-        Self {
-            settings: Settings::default(),
-        }
-    }
-}
-settings_builders!(BurningShip);
-
-impl Default for BurningShip {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-parameter_plane!(BurningShip);
-
-impl Family for BurningShip {
-    #[inline(always)]
-    fn step<T: Real>(
-        &self,
-        z: [T; 2],
-        dz: [T; 2],
-        c: [T; 2],
-        dc: T,
-        derivative: bool,
-    ) -> ([T; 2], [T; 2]) {
-        burning_ship_step(z, dz, c, dc, derivative)
-    }
-    fn settings(&self) -> &Settings {
-        &self.settings
-    }
-    fn settings_mut(&mut self) -> &mut Settings {
-        &mut self.settings
-    }
-    fn degree(&self) -> Option<f64> {
-        Some(2.0)
-    }
-    fn critical_orbit_decides_connectedness(&self) -> bool {
-        false
-    }
-    fn lane_kernel(&self) -> Option<lanes::Kernel> {
-        Some(lanes::Kernel::BurningShip)
+quadratic_family! {
+    /// The Burning Ship: `z ↦ (|Re z| + i|Im z|)² + c` (Michelitsch & Rössler, 1992).
+    ///
+    /// The image is not flipped: the "ship" appears upside down in a y-up plane, as in the
+    /// original paper. On the real axis the map is `x ↦ x² + c`, so the set meets the real axis
+    /// in `[−2, ¼]` as the Mandelbrot set does. `dz` is the Jacobian of the map applied to the
+    /// real direction; the distance estimate built from it is a heuristic for this
+    /// non-holomorphic map.
+    BurningShip {
+        new: "The Burning Ship with default settings.",
+        step: burning_ship_step,
+        connectedness_by_critical_orbit: false,
+        interior_test: None,
+        kernel: lanes::Kernel::BurningShip,
     }
 }
 
@@ -454,56 +440,15 @@ pub(crate) fn burning_ship_step<T: Real>(
     quadratic_step(w, dw, c, dc, derivative)
 }
 
-/// The Tricorn (Mandelbar): `z ↦ z̄² + c` (Crowe et al., "On the structure of the Mandelbar
-/// set", 1989). Antiholomorphic: `dz` is the Jacobian applied to the real direction.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Tricorn {
-    settings: Settings,
-}
-
-impl Tricorn {
-    /// The Tricorn with default settings.
-    pub fn new() -> Self {
-        Self {
-            settings: Settings::default(),
-        }
-    }
-}
-settings_builders!(Tricorn);
-
-impl Default for Tricorn {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-parameter_plane!(Tricorn);
-
-impl Family for Tricorn {
-    #[inline(always)]
-    fn step<T: Real>(
-        &self,
-        z: [T; 2],
-        dz: [T; 2],
-        c: [T; 2],
-        dc: T,
-        derivative: bool,
-    ) -> ([T; 2], [T; 2]) {
-        tricorn_step(z, dz, c, dc, derivative)
-    }
-    fn settings(&self) -> &Settings {
-        &self.settings
-    }
-    fn settings_mut(&mut self) -> &mut Settings {
-        &mut self.settings
-    }
-    fn degree(&self) -> Option<f64> {
-        Some(2.0)
-    }
-    fn critical_orbit_decides_connectedness(&self) -> bool {
-        true
-    }
-    fn lane_kernel(&self) -> Option<lanes::Kernel> {
-        Some(lanes::Kernel::Tricorn)
+quadratic_family! {
+    /// The Tricorn (Mandelbar): `z ↦ z̄² + c` (Crowe et al., "On the structure of the Mandelbar
+    /// set", 1989). Antiholomorphic: `dz` is the Jacobian applied to the real direction.
+    Tricorn {
+        new: "The Tricorn with default settings.",
+        step: tricorn_step,
+        connectedness_by_critical_orbit: true,
+        interior_test: None,
+        kernel: lanes::Kernel::Tricorn,
     }
 }
 
@@ -517,7 +462,6 @@ pub(crate) fn tricorn_step<T: Real>(
 ) -> ([T; 2], [T; 2]) {
     quadratic_step([x, -y], [dx, -dy], c, dc, derivative)
 }
-
 /// Whether a Julia set is connected or a Cantor dust.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Connectedness {
