@@ -104,7 +104,7 @@ mod mandelbulb;
 
 pub use julia::{JuliaPower, QuaternionJulia};
 pub use kifs::{FoldPlane, Kifs, KifsShape, MAX_FOLD_PLANES};
-pub use mandelbox::Mandelbox;
+pub use mandelbox::{Mandelbox, NEGATIVE_SCALE_SAFETY};
 pub use mandelbulb::Mandelbulb;
 
 /// Largest escape radius (bailout) accepted by the escape-time fractals of this module:

@@ -47,7 +47,7 @@ pub use escape::newton::{NEWTON_DEFAULT_TOLERANCE, NEWTON_MAX_DEGREE, Newton};
 pub use escape::{DEFAULT_BAILOUT, Escape, EscapeTime, MAX_ITERATIONS_LIMIT, Outcome};
 pub use fractal3d::{
     FoldPlane, JuliaPower, Kifs, KifsShape, MAX_BAILOUT_3D, MAX_FOLD_PLANES, Mandelbox, Mandelbulb,
-    QuaternionJulia,
+    NEGATIVE_SCALE_SAFETY, QuaternionJulia,
 };
 pub use iim::{
     InverseIteration, MAX_IIM_POINTS, ModifiedInverseIteration, PROGRESS_CHUNK,

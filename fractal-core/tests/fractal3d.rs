@@ -228,8 +228,8 @@ proptest! {
     }
 
     /// Scale 2: no overstep in 2000 calibration rays (worst ratio 0.66), no slack.
-    /// Scale −1.5: the estimate is known to be approximate (see `Mandelbox`); the worst ratio
-    /// in 2000 calibration rays was 1.03, at points just outside the set, so 1.1 is allowed.
+    /// Scale −1.5: the raw estimate overstepped by up to 1.03 in 2000 calibration rays (see
+    /// `Mandelbox`); with the 0.9 safety factor for negative scales no slack is allowed.
     #[test]
     fn mandelbox_marching_never_passes_the_surface(
         ray in ray_strategy(11.0, 5.0),
@@ -237,7 +237,7 @@ proptest! {
     ) {
         march_ray(&Mandelbox::default(), ray, 22.0, 1e-3, 1.0)?;
         let negative = Mandelbox::new(-1.5, 1.0, 0.5, 1.0).unwrap();
-        march_ray(&negative, ray2, 8.0, 2e-4, 1.1)?;
+        march_ray(&negative, ray2, 8.0, 2e-4, 1.0)?;
     }
 }
 

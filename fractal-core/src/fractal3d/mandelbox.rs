@@ -39,8 +39,10 @@ const BOUND_STEPS: u32 = 64;
 /// An *exterior* bound, and an approximate one: `dr` bounds the norm of the Jacobian of
 /// `p ↦ zₖ` (the folds are piecewise isometries or conformal, and `|s J + I| ≤ |s| |J| + 1`),
 /// but the estimate is first order in the distance. The tests found no overstep for the
-/// default scale 2; for scale −1.5 the estimate exceeds the distance along a ray by up to
-/// about 6 % at points near `|p| ≈ 4`, between the set and the early-out sphere.
+/// default scale 2. For negative scales the raw estimate exceeded the distance along a ray by
+/// up to about 6 % (scale −1.5, at points near `|p| ≈ 4`, between the set and the early-out
+/// sphere), so for `s < 0` it is multiplied by [`NEGATIVE_SCALE_SAFETY`] = 0.9, after which
+/// the marching tests find no overstep.
 ///
 /// # Bounding sphere
 ///
@@ -265,10 +267,19 @@ impl Mandelbox {
             rho: T::from_f64(self.bounding),
             radius: r,
             ln_s: T::from_f64(self.scale.abs().ln()),
+            safety: T::from_f64(if self.scale < 0.0 {
+                NEGATIVE_SCALE_SAFETY
+            } else {
+                1.0
+            }),
             max: self.iterations,
         }
     }
 }
+
+/// Factor applied to the Mandelbox estimate for negative scales (see [`Mandelbox`]): the raw
+/// estimate was measured to overstep by up to 6 % there.
+pub const NEGATIVE_SCALE_SAFETY: f64 = 0.9;
 
 #[derive(Clone, Copy)]
 struct Prepared<T: Real> {
@@ -283,6 +294,8 @@ struct Prepared<T: Real> {
     rho: T,
     radius: T,
     ln_s: T,
+    /// Factor on the estimate: [`NEGATIVE_SCALE_SAFETY`] for negative scales, else 1.
+    safety: T,
     max: u32,
 }
 
@@ -318,7 +331,7 @@ impl<T: Real> Prepared<T> {
             if !(r2 <= self.r2) {
                 let r = r2.sqrt();
                 let level = self.radius * level_weight(k, self.max, self.ln_s);
-                let de = (r - level) / dr.abs();
+                let de = (r - level) / dr.abs() * self.safety;
                 let far = m0.sqrt() - self.rho;
                 let distance = if de >= T::zero() && de.is_finite() {
                     if de > far { de } else { far }
