@@ -52,7 +52,7 @@
 //! bounded orbits; [`Estimate::trap`](crate::Estimate::trap) is the smallest `|zₖ|` over the
 //! iterates tested (for [`Kifs`], over the folded and scaled points).
 
-use crate::{Error, MAX_ITERATIONS_LIMIT, Real};
+use crate::{Error, Estimate, MAX_ITERATIONS_LIMIT, Real};
 
 /// The [`DistanceEstimator`] impl shared by the escape-time fractals, whose `prepared::<T>()`
 /// value evaluates a point to `(Estimate, escaped)` and whose `bounding` field is the proven
@@ -176,6 +176,36 @@ fn cast3<T: Real>(v: [f64; 3]) -> [T; 3] {
 fn level_weight<T: Real>(n: u32, max: u32, ln_degree: T) -> T {
     let k = T::from_f64(f64::from(n)) - T::from_f64(f64::from(max));
     (k * ln_degree).exp()
+}
+
+/// The result for an orbit that escaped at step `iterations`: the raw estimate `de`, never
+/// below the sphere bound `|p| − ρ` (`r0 = |p|`), and the sphere bound alone where `de` is not
+/// usable (negative or not finite). `trap2` is the squared orbit trap.
+#[inline(always)]
+fn escaped_exit<T: Real>(de: T, r0: T, rho: T, iterations: u32, trap2: T) -> (Estimate<T>, bool) {
+    let far = r0 - rho;
+    let distance = if de >= T::zero() && de.is_finite() {
+        if de > far { de } else { far }
+    } else {
+        sphere_fallback(r0, rho)
+    };
+    let estimate = Estimate {
+        distance,
+        iterations,
+        trap: trap2.sqrt(),
+    };
+    (estimate, true)
+}
+
+/// The result for an orbit that stayed bounded for `iterations` steps: inside, distance 0.
+#[inline(always)]
+fn bounded_exit<T: Real>(iterations: u32, trap2: T) -> (Estimate<T>, bool) {
+    let estimate = Estimate {
+        distance: T::zero(),
+        iterations,
+        trap: trap2.sqrt(),
+    };
+    (estimate, false)
 }
 
 /// The distance bound outside a proven bounding sphere, and the estimate used when an

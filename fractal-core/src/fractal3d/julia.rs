@@ -2,8 +2,8 @@
 //! Rendering*; Norton 1982; Hart, Sandin and Kauffman 1989), seen through a 3D slice.
 
 use super::{
-    EARLY_OUT_MARGIN, ROUNDING_MARGIN, bailout, early_out_radius, finite, iteration_count,
-    level_weight, sphere_fallback,
+    EARLY_OUT_MARGIN, ROUNDING_MARGIN, bailout, bounded_exit, early_out_radius, escaped_exit,
+    finite, iteration_count, level_weight,
 };
 use crate::{DistanceBound, DistanceEstimator, Error, Estimate, Quaternion, Quaternion64, Real};
 
@@ -323,26 +323,10 @@ impl<T: Real> Prepared<T> {
                 //   = ¼ (ln|q|² − d^(n−N) ln R²) · √(|q|² / |q'|²).
                 let level = self.ln_r2 * level_weight(n, self.n, self.ln_d);
                 let de = T::from_f64(0.25) * (m2.ln() - level) * (m2 / dr2).sqrt();
-                let far = m0.sqrt() - self.rho;
-                let distance = if de >= T::zero() && de.is_finite() {
-                    if de > far { de } else { far }
-                } else {
-                    sphere_fallback(m0.sqrt(), self.rho)
-                };
-                let estimate = Estimate {
-                    distance,
-                    iterations: n,
-                    trap: trap.sqrt(),
-                };
-                return (estimate, true);
+                return escaped_exit(de, m0.sqrt(), self.rho, n, trap);
             }
             if n >= self.n {
-                let estimate = Estimate {
-                    distance: T::zero(),
-                    iterations: n,
-                    trap: trap.sqrt(),
-                };
-                return (estimate, false);
+                return bounded_exit(n, trap);
             }
             if CUBE {
                 dr2 = dr2 * (nine * m2 * m2);

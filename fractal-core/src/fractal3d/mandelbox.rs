@@ -1,8 +1,8 @@
 //! The Mandelbox: Tom Lowe's box fold and sphere fold (2010).
 
 use super::{
-    ROUNDING_MARGIN, bailout, early_out_radius, finite, iteration_count, level_weight,
-    sphere_fallback,
+    ROUNDING_MARGIN, bailout, bounded_exit, early_out_radius, escaped_exit, finite,
+    iteration_count, level_weight,
 };
 use crate::{DistanceBound, DistanceEstimator, Error, Estimate, Real};
 
@@ -332,26 +332,10 @@ impl<T: Real> Prepared<T> {
                 let r = r2.sqrt();
                 let level = self.radius * level_weight(k, self.max, self.ln_s);
                 let de = (r - level) / dr.abs() * self.safety;
-                let far = m0.sqrt() - self.rho;
-                let distance = if de >= T::zero() && de.is_finite() {
-                    if de > far { de } else { far }
-                } else {
-                    sphere_fallback(m0.sqrt(), self.rho)
-                };
-                let estimate = Estimate {
-                    distance,
-                    iterations: k,
-                    trap: trap.sqrt(),
-                };
-                return (estimate, true);
+                return escaped_exit(de, m0.sqrt(), self.rho, k, trap);
             }
             if k >= self.max {
-                let estimate = Estimate {
-                    distance: T::zero(),
-                    iterations: k,
-                    trap: trap.sqrt(),
-                };
-                return (estimate, false);
+                return bounded_exit(k, trap);
             }
             // Box fold.
             for c in &mut z {

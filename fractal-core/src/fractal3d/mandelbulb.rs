@@ -1,8 +1,8 @@
 //! The Mandelbulb: White and Nylander's triplex power `z ↦ zⁿ + p` (2009).
 
 use super::{
-    EARLY_OUT_MARGIN, ROUNDING_MARGIN, bailout, early_out_radius, finite, iteration_count,
-    level_weight, sphere_fallback,
+    EARLY_OUT_MARGIN, ROUNDING_MARGIN, bailout, bounded_exit, early_out_radius, escaped_exit,
+    finite, iteration_count, level_weight,
 };
 use crate::{DistanceBound, DistanceEstimator, Error, Estimate, Real};
 
@@ -289,26 +289,10 @@ impl<T: Real> Prepared<T> {
                 let r = r2.sqrt();
                 let level = self.ln_r * level_weight(k, self.max, self.ln_n);
                 let de = T::from_f64(0.5) * (r.ln() - level) * r / dr;
-                let far = m0.sqrt() - self.rho;
-                let distance = if de >= T::zero() && de.is_finite() {
-                    if de > far { de } else { far }
-                } else {
-                    sphere_fallback(m0.sqrt(), self.rho)
-                };
-                let estimate = Estimate {
-                    distance,
-                    iterations: k,
-                    trap: trap.sqrt(),
-                };
-                return (estimate, true);
+                return escaped_exit(de, m0.sqrt(), self.rho, k, trap);
             }
             if k >= self.max {
-                let estimate = Estimate {
-                    distance: T::zero(),
-                    iterations: k,
-                    trap: trap.sqrt(),
-                };
-                return (estimate, false);
+                return bounded_exit(k, trap);
             }
             let r = r2.sqrt();
             let cos_theta = if r > T::zero() {
