@@ -56,6 +56,12 @@ impl Multibrot {
     pub fn power(&self) -> f64 {
         self.power
     }
+
+    /// The integer power computed by repeated multiplication (`2 ≤ d ≤ 64`, `d` whole), or
+    /// `None` when the polar form is used.
+    pub fn exact_power(&self) -> Option<u32> {
+        self.exact
+    }
 }
 
 impl Default for Multibrot {

@@ -187,6 +187,11 @@ impl Newton {
     pub fn relaxation(&self) -> Complex64 {
         self.relaxation
     }
+
+    /// The convergence tolerance: the distance to a root within which a point has converged.
+    pub fn tolerance(&self) -> f64 {
+        self.tolerance
+    }
 }
 
 impl<T: Real> EscapeTime<T> for Newton {

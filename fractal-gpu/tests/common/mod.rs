@@ -1,0 +1,34 @@
+//! Shared helpers of the GPU tests.
+#![allow(dead_code, reason = "each test file uses a part")]
+
+use std::sync::OnceLock;
+
+use fractal_gpu::{EscapeKernel, GpuContext};
+
+/// The shared context, or `None` (after saying so) when there is no adapter and
+/// `FRACTAL_GPU_REQUIRE=1` is not set. With it set, a missing adapter fails the test.
+pub(crate) fn gpu() -> Option<GpuContext> {
+    match GpuContext::shared() {
+        Ok(gpu) => Some(gpu),
+        Err(e) => {
+            assert!(
+                std::env::var("FRACTAL_GPU_REQUIRE").as_deref() != Ok("1"),
+                "FRACTAL_GPU_REQUIRE=1 but there is no GPU adapter: {e}"
+            );
+            eprintln!("skipped: no GPU adapter ({e})");
+            None
+        }
+    }
+}
+
+/// The escape kernels, compiled once per test binary.
+pub(crate) fn escape_kernel() -> Option<&'static EscapeKernel> {
+    static KERNEL: OnceLock<Option<EscapeKernel>> = OnceLock::new();
+    KERNEL
+        .get_or_init(|| {
+            let gpu = gpu()?;
+            eprintln!("GPU tests on {}", gpu.describe());
+            Some(EscapeKernel::new(&gpu).expect("the escape kernels compile"))
+        })
+        .as_ref()
+}
