@@ -10,6 +10,7 @@
 //! options.
 
 use clap::Parser;
+use examples::gpu::Backend;
 use examples::{ColourArgs, Report, ViewArgs, parse_with_defaults, render_png};
 use fractal_core::BurningShip;
 
@@ -39,6 +40,12 @@ fn main() -> Result<(), Report> {
     if let Some(n) = cli.view.iterations {
         fractal = fractal.with_max_iterations(n)?;
     }
-    render_png(&fractal, &view, &colouring, &cli.view.output)?;
+    render_png(
+        &fractal,
+        &view,
+        &colouring,
+        &cli.view.output,
+        Backend::requested(cli.view.gpu)?,
+    )?;
     Ok(())
 }

@@ -4,7 +4,11 @@
 //! ```text
 //! cargo run --release --example gallery
 //! cargo run --release --example gallery -- --out-dir /tmp/gallery --only seahorse-valley
+//! cargo run --release --example gallery -- --cpu    # escape-time pictures on the CPU too
 //! ```
+//!
+//! The escape-time pictures go through fractal-gpu where a GPU adapter exists (a software
+//! one counts) and their view is coarse enough for f32; the page says where each was drawn.
 //!
 //! The entries are listed in [`entries`]; add a family by pushing one more.
 
@@ -14,6 +18,7 @@ use std::path::PathBuf;
 use clap::Parser;
 use examples::Report;
 use examples::gallery::{Entry, format_complex, render_all};
+use examples::gpu::Backend;
 use fractal_core::{
     AttractorSampling, Buddhabrot, BurningShip, Clifford, Colouring, Complex64, Lorenz, Mandelbrot,
     ModifiedInverseIteration, Multibrot, Nebulabrot, Newton, Palette, Quaternion64,
@@ -33,6 +38,9 @@ struct Cli {
     /// List the entries and exit.
     #[arg(long)]
     list: bool,
+    /// Render the escape-time pictures on the CPU even where a GPU adapter exists.
+    #[arg(long)]
+    cpu: bool,
 }
 
 /// Image size of every entry.
@@ -576,8 +584,13 @@ fn main() -> Result<(), Report> {
         }
         entries.retain(|e| cli.only.contains(&e.name));
     }
+    let backend = if cli.cpu {
+        Backend::Cpu
+    } else {
+        Backend::preferred()
+    };
     let start = std::time::Instant::now();
-    let index = render_all(&entries, &cli.out_dir)?;
+    let index = render_all(&entries, &cli.out_dir, backend)?;
     println!(
         "gallery of {} pictures written in {:.1} s: {}",
         entries.len(),

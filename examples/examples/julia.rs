@@ -10,10 +10,9 @@
 //! `--help` lists the options.
 
 use clap::{Parser, ValueEnum};
+use examples::gpu::Backend;
 use examples::{ColourArgs, Report, ViewArgs, parse_with_defaults, render_png};
-use fractal_core::{
-    BurningShip, Complex64, Connectedness, Family, Julia, Mandelbrot, Multibrot, Tricorn,
-};
+use fractal_core::{BurningShip, Complex64, Connectedness, Julia, Mandelbrot, Multibrot, Tricorn};
 
 /// The families whose Julia sets this example draws.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -74,7 +73,7 @@ fn main() -> Result<(), Report> {
     }
 }
 
-fn draw<F: Family>(cli: &Cli, family: F) -> Result<(), Report> {
+fn draw<F: fractal_gpu::GpuFamily>(cli: &Cli, family: F) -> Result<(), Report> {
     let c = Complex64::new(cli.c_re, cli.c_im);
     let mut julia = Julia::new(family, c)?;
     if let Some(n) = cli.view.iterations {
@@ -93,6 +92,12 @@ fn draw<F: Family>(cli: &Cli, family: F) -> Result<(), Report> {
         }
         Err(_) => {}
     }
-    render_png(&julia, &view, &colouring, &cli.view.output)?;
+    render_png(
+        &julia,
+        &view,
+        &colouring,
+        &cli.view.output,
+        Backend::requested(cli.view.gpu)?,
+    )?;
     Ok(())
 }

@@ -9,6 +9,7 @@
 //! Without options it shows the whole set; `--help` lists the options.
 
 use clap::Parser;
+use examples::gpu::Backend;
 use examples::{ColourArgs, Report, ViewArgs, parse_with_defaults, render_png};
 use fractal_core::Mandelbrot;
 
@@ -35,6 +36,12 @@ fn main() -> Result<(), Report> {
     if let Some(n) = cli.view.iterations {
         fractal = fractal.with_max_iterations(n)?;
     }
-    render_png(&fractal, &view, &colouring, &cli.view.output)?;
+    render_png(
+        &fractal,
+        &view,
+        &colouring,
+        &cli.view.output,
+        Backend::requested(cli.view.gpu)?,
+    )?;
     Ok(())
 }

@@ -10,6 +10,7 @@
 //! converge, and points that converged to no root are black. `--help` lists the options.
 
 use clap::Parser;
+use examples::gpu::Backend;
 use examples::{Report, ViewArgs, parse_complex, parse_with_defaults, render_png};
 use fractal_core::{Colouring, Complex64, Newton, Scheme};
 
@@ -67,6 +68,12 @@ fn main() -> Result<(), Report> {
     let roots: Vec<String> = newton.roots().iter().map(|r| format!("{r:.4}")).collect();
     println!("roots: {}", roots.join(", "));
     let view = cli.view.viewport()?;
-    render_png(&newton, &view, &colouring, &cli.view.output)?;
+    render_png(
+        &newton,
+        &view,
+        &colouring,
+        &cli.view.output,
+        Backend::requested(cli.view.gpu)?,
+    )?;
     Ok(())
 }

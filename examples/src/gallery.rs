@@ -12,11 +12,14 @@ use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use fractal_core::{Colouring, Complex64, EscapeTime, RgbaImage, Viewport, render_iterations};
+use fractal_gpu::GpuEscapeTime;
+
+use crate::gpu::{Backend, f32_is_enough};
 
 use crate::{Context, describe_colouring, render_with_progress};
 
-/// Renders one picture of the gallery.
-pub type RenderFn = Box<dyn Fn() -> Result<RgbaImage, Box<dyn Error>>>;
+/// Renders one picture of the gallery on the given backend (only escape-time entries use it).
+pub type RenderFn = Box<dyn Fn(Backend) -> Result<RgbaImage, Box<dyn Error>>>;
 
 /// One picture of the gallery.
 pub struct Entry {
@@ -28,6 +31,8 @@ pub struct Entry {
     pub description: String,
     /// The parameters shown in the table under the picture, in order.
     pub params: Vec<(String, String)>,
+    /// The view, for escape-time entries (which the GPU can render).
+    gpu_view: Option<Viewport>,
     render: RenderFn,
 }
 
@@ -54,7 +59,8 @@ impl Entry {
             title: title.into(),
             description: String::new(),
             params: Vec::new(),
-            render: Box::new(render),
+            gpu_view: None,
+            render: Box::new(move |_| render()),
         }
     }
 
@@ -71,12 +77,15 @@ impl Entry {
         colouring: Colouring,
     ) -> Self
     where
-        F: EscapeTime<f64> + Sync + 'static,
+        F: EscapeTime<f64> + GpuEscapeTime + Sync + 'static,
     {
         let name = name.into();
-        let iterations = match fractal.iteration_limit() {
+        let iterations = match EscapeTime::<f64>::iteration_limit(&fractal) {
             Some(n) => n.to_string(),
-            None => format!("{} (automatic)", render_iterations(&fractal, &view)),
+            None => format!(
+                "{} (automatic)",
+                render_iterations::<f64, _>(&fractal, &view)
+            ),
         };
         let c = view.center();
         let mut params = vec![
@@ -105,15 +114,19 @@ impl Entry {
             },
         ));
         let label = name.clone();
-        let render = move || {
-            render_with_progress(&label, &fractal, &view, &colouring)
-                .map_err(Box::<dyn Error>::from)
+        let render = move |backend: Backend| match backend {
+            Backend::Gpu(kernel) if f32_is_enough(&view) => kernel
+                .rgba(&fractal, &view, &colouring)
+                .map_err(Box::<dyn Error>::from),
+            _ => render_with_progress(&label, &fractal, &view, &colouring)
+                .map_err(Box::<dyn Error>::from),
         };
         Self {
             name,
             title: title.into(),
             description: String::new(),
             params,
+            gpu_view: Some(view),
             render: Box::new(render),
         }
     }
@@ -132,12 +145,22 @@ impl Entry {
         self
     }
 
-    /// Renders the picture.
+    /// Renders the picture on `backend` (escape-time entries whose view f32 resolves) or on
+    /// the CPU.
     ///
     /// # Errors
     /// Whatever the render closure returns.
-    pub fn render(&self) -> Result<RgbaImage, Box<dyn Error>> {
-        (self.render)()
+    pub fn render(&self, backend: Backend) -> Result<RgbaImage, Box<dyn Error>> {
+        (self.render)(backend)
+    }
+
+    /// Where [`render`](Self::render) draws this entry on `backend`.
+    pub fn rendered_on(&self, backend: Backend) -> String {
+        match (backend, &self.gpu_view) {
+            (Backend::Gpu(_), Some(view)) if f32_is_enough(view) => backend.describe(),
+            (Backend::Gpu(_), Some(_)) => "CPU (f64: the zoom is too deep for f32)".to_owned(),
+            _ => "CPU".to_owned(),
+        }
     }
 }
 
@@ -152,15 +175,22 @@ pub struct Rendered {
     pub height: u32,
     /// Time spent rendering.
     pub elapsed: Duration,
+    /// Where it was rendered ([`Entry::rendered_on`]).
+    pub on: String,
 }
 
-/// Renders every entry into `out_dir/NAME.png` (creating the folder), printing each file as
-/// it is written, then writes `out_dir/index.html` and returns its absolute path.
+/// Renders every entry into `out_dir/NAME.png` (creating the folder), the escape-time ones on
+/// `backend`, printing each file as it is written, then writes `out_dir/index.html` and
+/// returns its absolute path.
 ///
 /// # Errors
 /// An entry whose name is not letters, digits and `-`, or two entries with the same name;
 /// the first render error; I/O errors creating the folder or writing a file.
-pub fn render_all(entries: &[Entry], out_dir: &Path) -> Result<PathBuf, Box<dyn Error>> {
+pub fn render_all(
+    entries: &[Entry],
+    out_dir: &Path,
+    backend: Backend,
+) -> Result<PathBuf, Box<dyn Error>> {
     for (i, e) in entries.iter().enumerate() {
         let valid = !e.name.is_empty()
             && e.name
@@ -183,7 +213,7 @@ pub fn render_all(entries: &[Entry], out_dir: &Path) -> Result<PathBuf, Box<dyn 
     for entry in entries {
         let start = Instant::now();
         let image = entry
-            .render()
+            .render(backend)
             .map_err(|e| Context::new(format!("rendering `{}` failed", entry.name), e))?;
         let elapsed = start.elapsed();
         let file = format!("{}.png", entry.name);
@@ -191,12 +221,18 @@ pub fn render_all(entries: &[Entry], out_dir: &Path) -> Result<PathBuf, Box<dyn 
         image
             .save_png(&path)
             .map_err(|e| Context::new(format!("cannot write {}", path.display()), e))?;
-        println!("wrote {} ({:.2} s)", path.display(), elapsed.as_secs_f64());
+        let on = entry.rendered_on(backend);
+        println!(
+            "wrote {} ({:.2} s, {on})",
+            path.display(),
+            elapsed.as_secs_f64()
+        );
         rendered.push(Rendered {
             file,
             width: image.width(),
             height: image.height(),
             elapsed,
+            on,
         });
     }
     let index = out_dir.join("index.html");
@@ -251,8 +287,9 @@ pub fn index_html(entries: &[Entry], rendered: &[Rendered]) -> String {
         }
         let _ = writeln!(
             html,
-            "<tr><th>render time</th><td>{:.2} s</td></tr>",
-            r.elapsed.as_secs_f64()
+            "<tr><th>render time</th><td>{:.2} s</td></tr>\n<tr><th>rendered on</th><td>{}</td></tr>",
+            r.elapsed.as_secs_f64(),
+            escape(&r.on)
         );
         html.push_str("</table>\n</figcaption>\n</figure>\n");
     }

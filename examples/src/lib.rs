@@ -14,6 +14,7 @@ use fractal_core::{
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 pub mod gallery;
+pub mod gpu;
 pub mod lsys;
 pub mod noise;
 pub mod raster;
@@ -125,6 +126,10 @@ pub struct ViewArgs {
     /// The PNG file to write.
     #[arg(long, short, value_name = "PATH", default_value = "fractal.png")]
     pub output: PathBuf,
+    /// Render on the GPU through fractal-gpu (in f32, so zooms past about 10⁴ lose detail);
+    /// Mesa's lavapipe works as a software GPU.
+    #[arg(long)]
+    pub gpu: bool,
 }
 
 impl ViewArgs {
@@ -423,37 +428,54 @@ pub struct Rendered {
     pub elapsed: Duration,
 }
 
-/// Renders `fractal` (see [`render_with_progress`]), writes the image to `path` as a PNG and
-/// prints the path, the iteration limit and the time taken.
+/// Renders `fractal` on `backend` (on the CPU see [`render_with_progress`]), writes the image
+/// to `path` as a PNG and prints the path, the iteration limit, where it was rendered and the
+/// time taken.
 ///
 /// # Errors
-/// fractal-core's render errors, or [`Error::Image`](fractal_core::Error::Image) (with the
-/// path) when the file cannot be written.
+/// fractal-core's or fractal-gpu's render errors, or [`Error::Image`](fractal_core::Error::Image)
+/// (with the path) when the file cannot be written.
 pub fn render_png<F>(
     fractal: &F,
     view: &Viewport,
     colouring: &Colouring,
     path: &Path,
+    backend: gpu::Backend,
 ) -> Result<Rendered, Box<dyn Error>>
 where
-    F: EscapeTime<f64> + Sync + ?Sized,
+    F: EscapeTime<f64> + fractal_gpu::GpuEscapeTime + Sync + ?Sized,
 {
     let label = path
         .file_stem()
         .map_or_else(|| "render".to_owned(), |s| s.to_string_lossy().into_owned());
-    let iterations = render_iterations(fractal, view);
+    let iterations = render_iterations::<f64, _>(fractal, view);
     let start = Instant::now();
-    let image = render_with_progress(&label, fractal, view, colouring)?;
+    let image = match backend {
+        gpu::Backend::Cpu => render_with_progress(&label, fractal, view, colouring)?,
+        gpu::Backend::Gpu(kernel) => {
+            if !gpu::f32_is_enough(view) {
+                eprintln!(
+                    "warning: the view's pixels are finer than f32 resolves at this centre; \
+                     the GPU image will be blocky (render without --gpu for f64)"
+                );
+            }
+            kernel.rgba(fractal, view, colouring)?
+        }
+    };
     let elapsed = start.elapsed();
     image
         .save_png(path)
         .map_err(|e| Context::new(format!("cannot write {}", path.display()), e))?;
     println!(
-        "wrote {} ({}x{}, {} iterations, {:.2} s)",
+        "wrote {} ({}x{}, {} iterations, {}, {:.2} s)",
         path.display(),
         image.width(),
         image.height(),
         iterations,
+        match backend {
+            gpu::Backend::Cpu => "CPU",
+            gpu::Backend::Gpu(_) => "GPU",
+        },
         elapsed.as_secs_f64()
     );
     Ok(Rendered {

@@ -241,6 +241,17 @@ impl GpuContext {
         self.health(during)
     }
 
+    /// Waits for the queue, then copies the first `bytes` bytes of `buffer` (a buffer with
+    /// [`MAP_READ`](wgpu::BufferUsages::MAP_READ) usage, `bytes` a multiple of 4) back to the
+    /// CPU and unmaps it: the read-back step of a pipeline of your own.
+    ///
+    /// # Errors
+    /// [`Error::ReadBack`] when the buffer cannot be mapped, [`Error::DeviceLost`] or
+    /// [`Error::Gpu`] for errors the device reported meanwhile.
+    pub fn read_buffer(&self, buffer: &wgpu::Buffer, bytes: u64) -> Result<Vec<u8>, Error> {
+        self.read(buffer, bytes)
+    }
+
     /// Copies `bytes` bytes of `buffer` (a `MAP_READ` buffer) back to the CPU.
     pub(crate) fn read(&self, buffer: &wgpu::Buffer, bytes: u64) -> Result<Vec<u8>, Error> {
         let slice = buffer.slice(..bytes);
