@@ -360,9 +360,44 @@ impl<S: Sdf + ?Sized> fractal_core::LaneTask for BatchTask<'_, S> {
     type Output = ();
     #[inline(always)]
     fn run(self) {
-        for (p, o) in self.points.chunks(LANES).zip(self.out.chunks_mut(LANES)) {
-            let d = self.shape.distance_lanes(&V3::gather(p));
-            o.copy_from_slice(&d.0[..o.len()]);
+        // The points go through small structure-of-arrays buffers a block at a time, and so
+        // do the distances:
+        // - the copy in is a plain loop that the compiler turns into wide loads and permutes,
+        //   and the distance then reads whole lanes (read straight from the `Vec3`s inside a
+        //   large tree, the 16 strided reads of each axis were compiled into slow gathers);
+        // - the lane loop has one counter and stores only to a local buffer, which cannot
+        //   alias the shape, so the compiler may load the shape's parameters (and compute
+        //   what depends only on them) once per block rather than once per batch of lanes.
+        const BLOCK: usize = 16 * LANES;
+        let mut xs = [[0.0f32; LANES]; BLOCK / LANES];
+        let mut ys = xs;
+        let mut zs = xs;
+        let mut ds = xs;
+        for (points, out) in self.points.chunks(BLOCK).zip(self.out.chunks_mut(BLOCK)) {
+            let (xf, yf, zf) = (
+                xs.as_flattened_mut(),
+                ys.as_flattened_mut(),
+                zs.as_flattened_mut(),
+            );
+            let axes = xf.iter_mut().zip(yf.iter_mut()).zip(zf.iter_mut());
+            for (((x, y), z), p) in axes.zip(points) {
+                (*x, *y, *z) = (p.x, p.y, p.z);
+            }
+            // The lanes past the end repeat the last point, as `V3::gather` pads.
+            let n = points.len();
+            let used = n.div_ceil(LANES).min(BLOCK / LANES);
+            let last = points.last().copied().unwrap_or(Vec3::ZERO);
+            xf[n..used * LANES].fill(last.x);
+            yf[n..used * LANES].fill(last.y);
+            zf[n..used * LANES].fill(last.z);
+            let lanes = xs[..used].iter().zip(&ys[..used]).zip(&zs[..used]);
+            for (((x, y), z), d) in lanes.zip(&mut ds[..used]) {
+                *d = self
+                    .shape
+                    .distance_lanes(&V3::new(Lanes(*x), Lanes(*y), Lanes(*z)))
+                    .0;
+            }
+            out.copy_from_slice(&ds.as_flattened()[..n]);
         }
     }
 }
@@ -370,6 +405,49 @@ impl<S: Sdf + ?Sized> fractal_core::LaneTask for BatchTask<'_, S> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn batches_of_every_length_give_the_point_bits() {
+        use crate::{SdfExt, cuboid, sphere, torus};
+        let shape = sphere(0.4)
+            .translate(Vec3::new(0.2, -0.1, 0.3))
+            .smooth_union(cuboid(Vec3::new(0.3, 0.2, 0.5)), 0.05)
+            .smooth_union(torus(0.5, 0.1).translate(Vec3::Y * 0.2), 0.025);
+        // Around the lane width (16 points) and the batch loop's block (256 points), with NaN
+        // and infinite coordinates among the points.
+        let points: Vec<Vec3> = (0..600)
+            .map(|i| match i {
+                100 => Vec3::splat(f32::NAN),
+                300 => Vec3::new(f32::INFINITY, 0.0, -0.0),
+                _ => {
+                    let t = i as f32 * 0.618_034;
+                    Vec3::new(t.sin(), (1.7 * t).cos(), (0.3 * t).fract() * 2.0 - 1.0)
+                }
+            })
+            .collect();
+        let want: Vec<u32> = points
+            .iter()
+            .map(|&p| shape.distance(p).to_bits())
+            .collect();
+        for n in [0, 1, 15, 16, 17, 255, 256, 257, 271, 272, 513, 600] {
+            for level in fractal_core::available_levels() {
+                // A longer output keeps what it held past the points.
+                let mut out = vec![7.0f32; n + 5];
+                assert_eq!(distance_batch_at(level, &shape, &points[..n], &mut out), n);
+                let got: Vec<u32> = out[..n].iter().map(|d| d.to_bits()).collect();
+                assert_eq!(got, want[..n], "{n} points at {level:?}");
+                assert!(out[n..].iter().all(|&d| d == 7.0), "{n} at {level:?}");
+                // A shorter output bounds the count.
+                let mut short = vec![0.0f32; n / 2];
+                assert_eq!(
+                    distance_batch_at(level, &shape, &points[..n], &mut short),
+                    n / 2
+                );
+                let got: Vec<u32> = short.iter().map(|d| d.to_bits()).collect();
+                assert_eq!(got, want[..n / 2], "{n} points, half the output");
+            }
+        }
+    }
 
     #[test]
     fn ray_box_intervals() {
