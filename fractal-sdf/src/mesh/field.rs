@@ -23,7 +23,7 @@ pub const GRADIENT_STEP: f32 = 1e-3;
 /// Lipschitz bound is [`Sdf::lipschitz`], the gradient is [`Sdf::gradient`] where it is
 /// analytic and central differences otherwise), and so are fractal distance estimators
 /// wrapped in [`Fractal`](crate::Fractal). Noise densities are fields through
-/// [`NoiseDensity`](crate::NoiseDensity) (feature `noise`).
+/// `NoiseDensity` (feature `noise`).
 ///
 /// An implementor keeps `value_lanes` lane `i` equal to `value(p.lane(i))` bit for bit: the
 /// meshers evaluate by lanes, and chunked, skipping and dense meshes agree because of it.
