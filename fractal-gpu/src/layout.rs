@@ -152,3 +152,180 @@ pub struct EscapeRecord {
 pub const VALID_SMOOTH: u32 = 1;
 /// `EscapeRecord::valid`: the distance estimate is set.
 pub const VALID_DISTANCE: u32 = 2;
+
+/// Most octaves of a noise field the noise kernel holds ([`fractal_noise::MAX_OCTAVES`]).
+pub const MAX_NOISE_OCTAVES: usize = fractal_noise::MAX_OCTAVES as usize;
+
+/// The noise kernel's kernel numbers (`NoiseField::kernel`).
+pub mod noise_kernel {
+    /// [`Perlin`](fractal_noise::Perlin).
+    pub const PERLIN: u32 = 0;
+    /// [`Simplex`](fractal_noise::Simplex).
+    pub const SIMPLEX: u32 = 1;
+    /// [`Value`](fractal_noise::Value).
+    pub const VALUE: u32 = 2;
+    /// [`ValueCubic`](fractal_noise::ValueCubic).
+    pub const VALUE_CUBIC: u32 = 3;
+    /// [`Worley`](fractal_noise::Worley).
+    pub const WORLEY: u32 = 4;
+    /// [`White`](fractal_noise::White).
+    pub const WHITE: u32 = 5;
+}
+
+/// The noise kernel's fractal sums (`NoiseField::sum`).
+pub mod noise_sum {
+    /// A bare kernel (one octave, at the point itself).
+    pub const NONE: u32 = 0;
+    /// [`Fbm`](fractal_noise::Fbm).
+    pub const FBM: u32 = 1;
+    /// [`Turbulence`](fractal_noise::Turbulence).
+    pub const TURBULENCE: u32 = 2;
+    /// [`Billow`](fractal_noise::Billow).
+    pub const BILLOW: u32 = 3;
+    /// [`Ridged`](fractal_noise::Ridged).
+    pub const RIDGED: u32 = 4;
+    /// [`Hybrid`](fractal_noise::Hybrid).
+    pub const HYBRID: u32 = 5;
+}
+
+/// One noise field of the noise kernel: a kernel, bare or in a fractal sum (WGSL
+/// `NoiseField`, inside [`NoiseParams`]).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct NoiseField {
+    /// One of the [`noise_kernel`] numbers.
+    pub kernel: u32,
+    /// One of the [`noise_sum`] numbers.
+    pub sum: u32,
+    /// The octaves, `1..=MAX_NOISE_OCTAVES` (1 for a bare kernel).
+    pub octaves: u32,
+    /// The first of the field's coordinate streams in the [`NoiseAxis`] buffer (each stream
+    /// is three consecutive records, one per axis).
+    pub stream: u32,
+    /// [`Key::words`](fractal_noise::Key::words) of the kernel's seed.
+    pub key: [u32; 2],
+    /// Worley: 0 Euclidean, 1 Manhattan, 2 Chebyshev.
+    pub metric: u32,
+    /// Worley: 0 F1, 1 F2, 2 F2 − F1.
+    pub output: u32,
+    /// Worley: the half-width `R` of the cube of cells searched, `1..=3`.
+    pub radius: u32,
+    /// Worley: `h′`, the feature points' nearest position in a cell.
+    pub near: f32,
+    /// Worley: `jitter·2⁻ᴮ`, the feature points' step.
+    pub scale: f32,
+    /// The kernel's [`Noise::bound`](fractal_noise::Noise::bound).
+    pub bound: f32,
+    /// `1 / bound` in f32, or 0 for a bound `≤ 0`.
+    pub inverse_bound: f32,
+    /// Ridged and hybrid: the offset, rounded to f32.
+    pub offset: f32,
+    /// Ridged: the weight gain, rounded to f32.
+    pub weight_gain: f32,
+    /// `1 / Σ|aₖ|`, rounded to f32.
+    pub norm: f32,
+    /// `aₖ / Σ|aₖ|` per octave (computed in f64, rounded), four to an entry.
+    pub weight: [[f32; 4]; MAX_NOISE_OCTAVES / 4],
+    /// `aₖ` per octave, rounded to f32.
+    pub amplitude: [[f32; 4]; MAX_NOISE_OCTAVES / 4],
+    /// Per octave: the warp amplitude times `fₖ` (how far the octave's coordinates move per
+    /// unit of warp displacement), an f64 as the sum of two f32 in the first two
+    /// components, and that times the simplex skew `F_D` in the last two (unused outside a
+    /// warp).
+    pub displacement: [[f32; 4]; MAX_NOISE_OCTAVES],
+}
+
+/// The noise kernel's parameters: the grid's size, a dispatch's rows, the noise and its
+/// warp (WGSL `NoiseParams`, binding 0).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct NoiseParams {
+    /// Samples along axis 0.
+    pub width: u32,
+    /// Samples along axis 1.
+    pub height: u32,
+    /// Samples along axis 2 (1 for a 2D grid).
+    pub depth: u32,
+    /// The first row of the dispatch (rows are numbered `j + height·k`).
+    pub row_start: u32,
+    /// The rows in the dispatch.
+    pub row_count: u32,
+    /// Warp iterations, `0..=MAX_WARP_ITERATIONS` (0: no warp).
+    pub iterations: u32,
+    /// Always 0. The kernel xors it into products before they are summed, so that a driver
+    /// cannot fuse the two into a multiply-add the CPU does not do (WGSL has no way to ask
+    /// for SPIR-V's `NoContraction`).
+    pub zero: u32,
+    /// Padding.
+    pub _pad: u32,
+    /// The noise sampled at the (warped) grid points.
+    pub noise: NoiseField,
+    /// The warp's displacement field (unused when `iterations` is 0).
+    pub warp: NoiseField,
+}
+
+/// One axis of one coordinate stream (WGSL `NoiseAxis`, binding 1): the fixed-point
+/// coordinate of grid index `i` on the axis is `offset + i·step`, and its simplex skew term
+/// `F·(offset + i·step)` is `skew_offset + i·skew_step`.
+///
+/// Fixed-point numbers are `[fraction bits 33..64, fraction bits 1..32, integer part, 0]`:
+/// the value times 2⁶⁴ modulo 2⁹⁶ in two's complement, so the integer word is `⌊x⌋` modulo
+/// 2³², fractal-noise's lattice cell.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Pod, Zeroable)]
+pub struct NoiseAxis {
+    /// The coordinate at index 0.
+    pub offset: [u32; 4],
+    /// The coordinate's increase per index.
+    pub step: [u32; 4],
+    /// The skew term at index 0.
+    pub skew_offset: [u32; 4],
+    /// The skew term's increase per index.
+    pub skew_step: [u32; 4],
+}
+
+pub use crate::fractal3d::Fractal3dParams;
+
+/// A compiled scene's grid kernel parameters (WGSL `SdfGridParams` of
+/// [`SceneShader::source`](crate::SceneShader::source), binding 0 of its `scene_grid` entry
+/// point): the grid's size and a dispatch's z-slices. The entry point reads the grid's
+/// coordinates from binding 2 (the x, then y, then z coordinates as `f32`), writes the
+/// distances of the dispatch's slices, x fastest, to binding 1, and runs in workgroups of
+/// 8 × 8 × 1 with `global_invocation_id.z` counting slices from `z_start`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Pod, Zeroable)]
+pub struct SdfGridParams {
+    /// Points along x.
+    pub nx: u32,
+    /// Points along y.
+    pub ny: u32,
+    /// Points along z.
+    pub nz: u32,
+    /// The first z-slice of the dispatch.
+    pub z_start: u32,
+    /// The z-slices in the dispatch.
+    pub z_count: u32,
+    /// Padding.
+    pub _pad0: u32,
+    /// Padding.
+    pub _pad1: u32,
+    /// Padding.
+    pub _pad2: u32,
+}
+
+/// A compiled scene's point kernel parameters (WGSL `SdfPointParams` of
+/// [`SceneShader::source`](crate::SceneShader::source), binding 3 of its `scene_points`
+/// entry point): the points of a dispatch, read from binding 4 as three `f32` each, their
+/// distances written to binding 1, in workgroups of 64.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Pod, Zeroable)]
+pub struct SdfPointParams {
+    /// The points in the dispatch.
+    pub count: u32,
+    /// Padding.
+    pub _pad0: u32,
+    /// Padding.
+    pub _pad1: u32,
+    /// Padding.
+    pub _pad2: u32,
+}

@@ -4,7 +4,10 @@
 mod context;
 mod error;
 mod escape;
+mod fractal3d;
 pub mod layout;
+mod noise;
+mod sdf;
 mod tile;
 pub mod wgsl;
 
@@ -14,7 +17,16 @@ pub use escape::{
     DEFAULT_TILE_BYTES, EscapeKernel, GpuEscapeTime, GpuEscapes, GpuFamily, sample_coordinates,
     to_escape,
 };
+pub use fractal3d::{
+    Fractal3dKernel, GpuDistanceEstimator, Grid3, MAX_GRID_POINTS, kind as fractal3d_kind,
+};
 pub use layout::{ColourParams, EscapeParams, EscapeRecord};
+pub use layout::{SdfGridParams, SdfPointParams};
+pub use noise::{
+    GpuField, GpuKernel, GpuNoise, MAX_NOISE_COORDINATE, NoiseAxis, NoiseField, NoiseKernel,
+    NoiseParams, NoiseSetup,
+};
+pub use sdf::{MAX_SCENE_SAMPLES, SceneKernel, SceneShader, compile_scene};
 
 /// wgpu, re-exported so users name the same version.
 pub use wgpu;

@@ -14,5 +14,35 @@
 /// `EscapeParams::row_start`.
 pub const ESCAPE: &str = include_str!("wgsl/escape.wgsl");
 
+/// Noise: fractal-noise's Perlin, simplex, value, cubic value, Worley and white kernels,
+/// the fractal sums (FBM, turbulence, billow, ridged, hybrid) and domain warping.
+/// [`NoiseParams`](crate::NoiseParams) at `@group(0) @binding(0)`, the coordinate
+/// streams ([`NoiseAxis`](crate::NoiseAxis) records, three per stream, from
+/// [`GpuNoise::noise_setup`](crate::GpuNoise::noise_setup)) at binding 1, and one `f32` per
+/// sample written to binding 2. Two entry points, workgroups of 8 × 8: `fill_2d` and
+/// `fill_3d`; `global_invocation_id.x` is the grid's axis-0 index and `.y` counts rows
+/// from `NoiseParams::row_start` (3D rows are numbered `j + height·k`).
+pub const NOISE: &str = include_str!("wgsl/noise.wgsl");
+
+/// Distance-estimated 3D fractals (fractal-core's quaternion Julia sets, Mandelbulb,
+/// Mandelbox and kaleidoscopic IFS): [`Fractal3dParams`](crate::layout::Fractal3dParams) at
+/// `@group(0) @binding(0)`, the grid's coordinates at binding 2, and the entry point
+/// `fractal3d_grid` writing one `f32` distance per grid point to binding 1 (workgroups 8 × 8
+/// × 1, `global_invocation_id.z` counting slices from `z_start`). `fractal_distance(p)` is the
+/// function to call from a pipeline of your own.
+pub const FRACTAL3D: &str = include_str!("wgsl/fractal3d.wgsl");
+
+/// Signed distance functions: fractal-sdf's primitives (3D, and the 2D shapes extrusion and
+/// revolution lift), CSG, chamfered and smooth blends, domain operators and deformations,
+/// each mirroring the Rust `eval` it names. No bindings and no entry points: a library to
+/// compose. [`compile_scene`](crate::compile_scene) appends a scene's functions and entry
+/// points to it ([`SceneShader::source`](crate::SceneShader::source)).
+pub const SDF: &str = include_str!("wgsl/sdf.wgsl");
+
 /// Every source with its file name, for validation and for tools.
-pub const ALL: &[(&str, &str)] = &[("escape.wgsl", ESCAPE)];
+pub const ALL: &[(&str, &str)] = &[
+    ("escape.wgsl", ESCAPE),
+    ("noise.wgsl", NOISE),
+    ("fractal3d.wgsl", FRACTAL3D),
+    ("sdf.wgsl", SDF),
+];

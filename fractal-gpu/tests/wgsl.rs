@@ -2,6 +2,7 @@
 //! record struct has the same layout in Rust and in WGSL.
 
 use fractal_gpu::layout::{ColourParams, EscapeParams, EscapeRecord};
+use fractal_gpu::layout::{NoiseAxis, NoiseField, NoiseParams};
 use fractal_gpu::wgsl;
 
 fn module(source: &str) -> naga::Module {
@@ -83,4 +84,109 @@ fn escape_records_match_their_wgsl_layout() {
         "EscapeRecord",
         fields!(EscapeRecord; iterations, outcome, valid, smooth_count, distance, _pad, z, dz),
     );
+}
+
+#[test]
+fn noise_params_match_their_wgsl_layout() {
+    same_layout(
+        wgsl::NOISE,
+        "NoiseParams",
+        fields!(NoiseParams; width, height, depth, row_start, row_count, iterations, zero, _pad,
+            noise, warp),
+    );
+}
+
+#[test]
+fn noise_fields_match_their_wgsl_layout() {
+    same_layout(
+        wgsl::NOISE,
+        "NoiseField",
+        fields!(NoiseField; kernel, sum, octaves, stream, key, metric, output, radius, near,
+            scale, bound, inverse_bound, offset, weight_gain, norm, weight, amplitude,
+            displacement),
+    );
+}
+
+#[test]
+fn noise_axes_match_their_wgsl_layout() {
+    same_layout(
+        wgsl::NOISE,
+        "NoiseAxis",
+        fields!(NoiseAxis; offset, step, skew_offset, skew_step),
+    );
+}
+
+#[test]
+fn fractal3d_params_match_their_wgsl_layout() {
+    use fractal_gpu::layout::Fractal3dParams;
+    same_layout(
+        wgsl::FRACTAL3D,
+        "Fractal3dParams",
+        fields!(Fractal3dParams; kind, iterations, flags, plane_count, c, shift, r2, early2, rho,
+            level, ln_degree, power, power_minus_one, slice, limit, min2, fix2, k_min, safety,
+            scale, attractor, bail2, shape, shape_size, _pad0, _pad1, rows, planes, offsets, nx,
+            ny, nz, z_start, z_count, _pad2, _pad3, _pad4),
+    );
+}
+
+mod scenes;
+
+/// A compiled scene's full source, for the layouts of the structs of its entry points.
+fn scene_source() -> String {
+    use fractal_sdf::{IntoNode, Scene, sphere};
+    let scene = Scene::new(sphere(1.0).into_node()).expect("a valid scene");
+    fractal_gpu::compile_scene(&scene)
+        .expect("a sphere compiles")
+        .source()
+        .to_owned()
+}
+
+#[test]
+fn sdf_grid_params_match_their_wgsl_layout() {
+    use fractal_gpu::layout::SdfGridParams;
+    same_layout(
+        &scene_source(),
+        "SdfGridParams",
+        fields!(SdfGridParams; nx, ny, nz, z_start, z_count, _pad0, _pad1, _pad2),
+    );
+}
+
+#[test]
+fn sdf_point_params_match_their_wgsl_layout() {
+    use fractal_gpu::layout::SdfPointParams;
+    same_layout(
+        &scene_source(),
+        "SdfPointParams",
+        fields!(SdfPointParams; count, _pad0, _pad1, _pad2),
+    );
+}
+
+/// Every fixed scene (together every node kind the compiler supports) compiles to a module
+/// that naga parses and validates, with its two entry points and `scene_distance`.
+#[test]
+fn generated_scene_shaders_parse_and_validate() {
+    let all = scenes::every_kind();
+    for (name, scene) in &all {
+        let shader = fractal_gpu::compile_scene(scene).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let source = shader.source();
+        let m = naga::front::wgsl::parse_str(source)
+            .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(source)));
+        naga::valid::Validator::new(
+            naga::valid::ValidationFlags::all(),
+            naga::valid::Capabilities::empty(),
+        )
+        .validate(&m)
+        .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(source)));
+        let entries: Vec<&str> = m.entry_points.iter().map(|e| e.name.as_str()).collect();
+        assert_eq!(entries, ["scene_grid", "scene_points"], "{name}");
+        assert!(
+            m.functions
+                .iter()
+                .any(|(_, f)| f.name.as_deref() == Some("scene_distance")),
+            "{name}"
+        );
+        assert!(source.starts_with(wgsl::SDF), "{name}");
+        assert!(shader.functions().ends_with("}\n"), "{name}");
+    }
+    eprintln!("{} generated scene shaders validated", all.len());
 }

@@ -211,6 +211,14 @@ impl QuaternionJulia {
         self.iterations
     }
 
+    /// The early-out radius `min(max(2, ρ + ¼), R)`: beyond it the estimate is `|p| − ρ`
+    /// without iterating (`ρ` the bounding radius, `R` the escape radius; see the module
+    /// docs).
+    #[must_use]
+    pub fn early_out_radius(&self) -> f64 {
+        self.early_out
+    }
+
     /// Recomputes the derived radii.
     fn derive(mut self) -> Self {
         let d = f64::from(self.power.degree());

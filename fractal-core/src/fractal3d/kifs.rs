@@ -393,6 +393,31 @@ impl Kifs {
         self.iterations
     }
 
+    /// The escape radius of the iteration, `1024 ρ` (`ρ` the attractor's bounding radius):
+    /// a point folded and scaled beyond it is answered by `(|z| − ρ) / sᵏ` at once.
+    #[must_use]
+    pub fn bail_radius(&self) -> f64 {
+        BAIL_FACTOR * self.attractor_radius
+    }
+
+    /// The folds as evaluated: per plane the normal `n`, `2 / |n|²` and `d |n|`.
+    #[must_use]
+    pub fn fold_constants(&self) -> &[[f64; 5]] {
+        &self.folds[..self.count]
+    }
+
+    /// The rows of the rotation's matrix.
+    #[must_use]
+    pub fn rotation_rows(&self) -> [[f64; 3]; 3] {
+        self.rows
+    }
+
+    /// The shift `(s − 1) c` subtracted after scaling.
+    #[must_use]
+    pub fn shift(&self) -> [f64; 3] {
+        self.shift
+    }
+
     fn derive(mut self) -> Self {
         let s = self.scale;
         let shifts: f64 = self.planes().iter().map(|p| 2.0 * p.offset.abs()).sum();

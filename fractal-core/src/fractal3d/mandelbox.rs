@@ -220,6 +220,14 @@ impl Mandelbox {
     pub fn iterations(&self) -> u32 {
         self.iterations
     }
+
+    /// The early-out radius `min(max(2, ρ + ¼), R)`: beyond it the estimate is `|p| − ρ`
+    /// without iterating (`ρ` the bounding radius, `R` the escape radius; see the module
+    /// docs).
+    #[must_use]
+    pub fn early_out_radius(&self) -> f64 {
+        self.early_out
+    }
     /// The bailout `R`.
     #[must_use]
     pub fn bailout(&self) -> f64 {

@@ -3,7 +3,7 @@
 
 use std::sync::OnceLock;
 
-use fractal_gpu::{EscapeKernel, GpuContext};
+use fractal_gpu::{EscapeKernel, GpuContext, NoiseKernel};
 
 /// The shared context, or `None` (after saying so) when there is no adapter and
 /// `FRACTAL_GPU_REQUIRE=1` is not set. With it set, a missing adapter fails the test.
@@ -29,6 +29,18 @@ pub(crate) fn escape_kernel() -> Option<&'static EscapeKernel> {
             let gpu = gpu()?;
             eprintln!("GPU tests on {}", gpu.describe());
             Some(EscapeKernel::new(&gpu).expect("the escape kernels compile"))
+        })
+        .as_ref()
+}
+
+/// The noise kernels, compiled once per test binary.
+pub(crate) fn noise_kernel() -> Option<&'static NoiseKernel> {
+    static KERNEL: OnceLock<Option<NoiseKernel>> = OnceLock::new();
+    KERNEL
+        .get_or_init(|| {
+            let gpu = gpu()?;
+            eprintln!("GPU tests on {}", gpu.describe());
+            Some(NoiseKernel::new(&gpu).expect("the noise kernels compile"))
         })
         .as_ref()
 }

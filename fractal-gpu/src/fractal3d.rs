@@ -1,0 +1,476 @@
+//! Distance-estimated 3D fractals on the GPU: fractal-core's quaternion Julia sets,
+//! Mandelbulb, Mandelbox and kaleidoscopic IFS (the Menger sponge, the Sierpinski
+//! tetrahedron) through [`wgsl::FRACTAL3D`](crate::wgsl::FRACTAL3D).
+
+use bytemuck::{Pod, Zeroable};
+use fractal_core::{
+    DistanceEstimator, JuliaPower, Kifs, KifsShape, MAX_FOLD_PLANES, Mandelbox, Mandelbulb,
+    QuaternionJulia,
+};
+
+use crate::tile::Tiles;
+use crate::{Error, GpuContext};
+
+/// Most points one grid may have (2²⁷, half a gigabyte of distances); checked before
+/// anything is allocated.
+pub const MAX_GRID_POINTS: u64 = 1 << 27;
+
+/// The kernel's estimator numbers (`Fractal3dParams::kind`).
+pub mod kind {
+    /// [`QuaternionJulia`](fractal_core::QuaternionJulia).
+    pub const QUATERNION_JULIA: u32 = 0;
+    /// [`Mandelbulb`](fractal_core::Mandelbulb).
+    pub const MANDELBULB: u32 = 1;
+    /// [`Mandelbox`](fractal_core::Mandelbox).
+    pub const MANDELBOX: u32 = 2;
+    /// [`Kifs`](fractal_core::Kifs).
+    pub const KIFS: u32 = 3;
+}
+
+/// The 3D fractal kernel's parameters (WGSL `Fractal3dParams`, binding 0). The fields a kind
+/// does not use are zero; the WGSL source says which kind reads which.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+#[expect(missing_docs, reason = "each field is documented in the WGSL struct")]
+pub struct Fractal3dParams {
+    pub kind: u32,
+    pub iterations: u32,
+    pub flags: u32,
+    pub plane_count: u32,
+    pub c: [f32; 4],
+    pub shift: [f32; 4],
+    pub r2: f32,
+    pub early2: f32,
+    pub rho: f32,
+    pub level: f32,
+    pub ln_degree: f32,
+    pub power: f32,
+    pub power_minus_one: f32,
+    pub slice: f32,
+    pub limit: f32,
+    pub min2: f32,
+    pub fix2: f32,
+    pub k_min: f32,
+    pub safety: f32,
+    pub scale: f32,
+    pub attractor: f32,
+    pub bail2: f32,
+    pub shape: u32,
+    pub shape_size: f32,
+    pub _pad0: u32,
+    pub _pad1: u32,
+    pub rows: [[f32; 4]; 3],
+    pub planes: [[f32; 4]; MAX_FOLD_PLANES],
+    pub offsets: [[f32; 4]; MAX_FOLD_PLANES / 4],
+    pub nx: u32,
+    pub ny: u32,
+    pub nz: u32,
+    pub z_start: u32,
+    pub z_count: u32,
+    pub _pad2: u32,
+    pub _pad3: u32,
+    pub _pad4: u32,
+}
+
+const FLAG_CUBE: u32 = 1;
+const FLAG_STRICT: u32 = 2;
+const FLAG_ROTATE: u32 = 4;
+
+mod sealed {
+    pub trait Sealed {}
+}
+
+/// A distance estimator of fractal-core that the GPU kernel mirrors: [`QuaternionJulia`],
+/// [`Mandelbulb`], [`Mandelbox`] and [`Kifs`].
+pub trait GpuDistanceEstimator: DistanceEstimator<f32> + sealed::Sealed {
+    /// The kernel parameters of this estimator; the grid fields are zero.
+    ///
+    /// # Errors
+    /// None for fractal-core's estimators at present (they are validated when built).
+    fn fractal3d_params(&self) -> Result<Fractal3dParams, Error>;
+}
+
+/// The constants every escape-time estimator rounds the same way as its `prepared()`: the
+/// escape radius `R` and the early-out radius `E` rounded to f32, then `R·R` and `E·E` in f32;
+/// the bounding radius `ρ` rounded.
+fn escape_radii<F: DistanceEstimator<f32>>(
+    p: &mut Fractal3dParams,
+    f: &F,
+    escape: f64,
+    early_out: f64,
+) {
+    let r = escape as f32;
+    let e = early_out as f32;
+    p.r2 = r * r;
+    p.early2 = e * e;
+    p.rho = f.bounding_radius().unwrap_or(0.0);
+}
+
+impl sealed::Sealed for QuaternionJulia {}
+impl GpuDistanceEstimator for QuaternionJulia {
+    fn fractal3d_params(&self) -> Result<Fractal3dParams, Error> {
+        let mut p = Fractal3dParams::zeroed();
+        p.kind = kind::QUATERNION_JULIA;
+        p.iterations = self.iterations();
+        let c = self.c();
+        p.c = [c.r as f32, c.i as f32, c.j as f32, c.k as f32];
+        p.slice = self.slice() as f32;
+        escape_radii(&mut p, self, self.escape_radius(), self.early_out_radius());
+        p.level = (self.escape_radius() * self.escape_radius()).ln() as f32;
+        p.ln_degree = f64::from(self.power().degree()).ln() as f32;
+        if self.power() == JuliaPower::Cube {
+            p.flags |= FLAG_CUBE;
+        }
+        Ok(p)
+    }
+}
+
+impl sealed::Sealed for Mandelbulb {}
+impl GpuDistanceEstimator for Mandelbulb {
+    fn fractal3d_params(&self) -> Result<Fractal3dParams, Error> {
+        let mut p = Fractal3dParams::zeroed();
+        p.kind = kind::MANDELBULB;
+        p.iterations = self.iterations();
+        escape_radii(&mut p, self, self.bailout(), self.early_out_radius());
+        p.power = self.power() as f32;
+        p.power_minus_one = (self.power() - 1.0) as f32;
+        p.level = self.bailout().ln() as f32;
+        p.ln_degree = self.power().ln() as f32;
+        if self.strict_derivative() {
+            p.flags |= FLAG_STRICT;
+        }
+        Ok(p)
+    }
+}
+
+impl sealed::Sealed for Mandelbox {}
+impl GpuDistanceEstimator for Mandelbox {
+    fn fractal3d_params(&self) -> Result<Fractal3dParams, Error> {
+        let mut p = Fractal3dParams::zeroed();
+        p.kind = kind::MANDELBOX;
+        p.iterations = self.iterations();
+        escape_radii(&mut p, self, self.bailout(), self.early_out_radius());
+        let s = self.scale();
+        let min2 = self.min_radius() * self.min_radius();
+        let fix2 = self.fixed_radius() * self.fixed_radius();
+        p.power = s as f32;
+        p.power_minus_one = s.abs() as f32;
+        p.limit = self.fold_limit() as f32;
+        p.min2 = min2 as f32;
+        p.fix2 = fix2 as f32;
+        p.k_min = (fix2 / min2) as f32;
+        p.level = self.bailout() as f32;
+        p.ln_degree = s.abs().ln() as f32;
+        p.safety = if s < 0.0 {
+            fractal_core::NEGATIVE_SCALE_SAFETY as f32
+        } else {
+            1.0
+        };
+        Ok(p)
+    }
+}
+
+impl sealed::Sealed for Kifs {}
+impl GpuDistanceEstimator for Kifs {
+    fn fractal3d_params(&self) -> Result<Fractal3dParams, Error> {
+        let mut p = Fractal3dParams::zeroed();
+        p.kind = kind::KIFS;
+        p.iterations = self.iterations();
+        let folds = self.fold_constants();
+        p.plane_count = folds.len() as u32;
+        for (i, f) in folds.iter().enumerate() {
+            p.planes[i] = [f[0] as f32, f[1] as f32, f[2] as f32, f[3] as f32];
+            p.offsets[i / 4][i % 4] = f[4] as f32;
+        }
+        if self.rotation() != glam::DQuat::IDENTITY {
+            p.flags |= FLAG_ROTATE;
+        }
+        for (row, r) in p.rows.iter_mut().zip(self.rotation_rows()) {
+            *row = [r[0] as f32, r[1] as f32, r[2] as f32, 0.0];
+        }
+        let shift = self.shift();
+        p.shift = [shift[0] as f32, shift[1] as f32, shift[2] as f32, 0.0];
+        p.scale = self.scale() as f32;
+        p.attractor = DistanceEstimator::<f32>::bounding_radius(self).unwrap_or(0.0);
+        let bail = self.bail_radius() as f32;
+        p.bail2 = bail * bail;
+        (p.shape, p.shape_size) = match self.shape() {
+            KifsShape::Sphere { radius } => (0, radius as f32),
+            KifsShape::Cube { half_size } => (1, half_size as f32),
+            KifsShape::Tetrahedron { half_size } => (2, half_size as f32),
+        };
+        Ok(p)
+    }
+}
+
+/// A regular grid of points: `origin + (i, j, k) · spacing` for `i < dims[0]`, `j < dims[1]`,
+/// `k < dims[2]`, computed in f64 and rounded to f32 (x fastest in outputs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Grid3 {
+    /// The first point.
+    pub origin: [f64; 3],
+    /// The step along each axis.
+    pub spacing: [f64; 3],
+    /// Points along each axis.
+    pub dims: [u32; 3],
+}
+
+impl Grid3 {
+    /// The grid of `n × n × n` points spanning the cube `[lo, hi]³` (corners included).
+    pub fn cube(lo: f64, hi: f64, n: u32) -> Self {
+        let step = if n > 1 {
+            (hi - lo) / f64::from(n - 1)
+        } else {
+            0.0
+        };
+        Self {
+            origin: [lo; 3],
+            spacing: [step; 3],
+            dims: [n; 3],
+        }
+    }
+
+    /// The number of points (saturating at `u64::MAX`).
+    pub fn len(&self) -> u64 {
+        self.dims
+            .iter()
+            .fold(1u64, |n, &d| n.saturating_mul(u64::from(d)))
+    }
+
+    /// Whether the grid has no points.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Coordinate `i` along `axis`, rounded to f32.
+    pub fn coordinate(&self, axis: usize, i: u32) -> f32 {
+        (self.origin[axis] + f64::from(i) * self.spacing[axis]) as f32
+    }
+
+    /// The point `(i, j, k)`, rounded to f32.
+    pub fn point(&self, i: u32, j: u32, k: u32) -> [f32; 3] {
+        [
+            self.coordinate(0, i),
+            self.coordinate(1, j),
+            self.coordinate(2, k),
+        ]
+    }
+
+    /// Every point in output order (x fastest), for evaluating the grid on the CPU.
+    pub fn points(&self) -> Vec<[f32; 3]> {
+        let [nx, ny, nz] = self.dims;
+        let mut out = Vec::with_capacity(usize::try_from(self.len()).unwrap_or(0));
+        for k in 0..nz {
+            for j in 0..ny {
+                for i in 0..nx {
+                    out.push(self.point(i, j, k));
+                }
+            }
+        }
+        out
+    }
+
+    fn check(&self) -> Result<(), Error> {
+        if !self
+            .origin
+            .iter()
+            .chain(&self.spacing)
+            .all(|v| v.is_finite())
+        {
+            return Err(Error::Unsupported(format!(
+                "a grid with a non-finite origin or spacing ({self:?})"
+            )));
+        }
+        let n = self.len();
+        if n > MAX_GRID_POINTS {
+            return Err(Error::LimitExceeded {
+                what: "grid points",
+                requested: n,
+                limit: MAX_GRID_POINTS,
+            });
+        }
+        Ok(())
+    }
+
+    /// The kernel's coordinate table: the x, then y, then z coordinates.
+    fn coordinates(&self) -> Vec<f32> {
+        let mut out = Vec::new();
+        for axis in 0..3 {
+            out.extend((0..self.dims[axis]).map(|i| self.coordinate(axis, i)));
+        }
+        out
+    }
+}
+
+/// The 3D fractal kernel, compiled once for a context.
+///
+/// ```no_run
+/// use fractal_core::Mandelbulb;
+/// use fractal_gpu::{Fractal3dKernel, GpuContext, Grid3};
+/// let kernel = Fractal3dKernel::new(&GpuContext::shared()?)?;
+/// let d = kernel.distances(&Mandelbulb::default(), &Grid3::cube(-1.5, 1.5, 64))?;
+/// assert_eq!(d.len(), 64 * 64 * 64);
+/// # Ok::<(), fractal_gpu::Error>(())
+/// ```
+#[derive(Debug)]
+pub struct Fractal3dKernel {
+    gpu: GpuContext,
+    pipeline: wgpu::ComputePipeline,
+    tile_bytes: u64,
+}
+
+impl Fractal3dKernel {
+    /// Compiles [`wgsl::FRACTAL3D`](crate::wgsl::FRACTAL3D) for `gpu`.
+    ///
+    /// # Errors
+    /// [`Error::Gpu`] when the driver rejects the shader, [`Error::DeviceLost`].
+    pub fn new(gpu: &GpuContext) -> Result<Self, Error> {
+        let device = gpu.device();
+        let pipeline = gpu.scoped("fractal3d pipeline creation", || {
+            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some("fractal-gpu fractal3d"),
+                source: wgpu::ShaderSource::Wgsl(crate::wgsl::FRACTAL3D.into()),
+            });
+            device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                label: Some("fractal3d_grid"),
+                layout: None,
+                module: &module,
+                entry_point: Some("fractal3d_grid"),
+                compilation_options: Default::default(),
+                cache: None,
+            })
+        })?;
+        Ok(Self {
+            gpu: gpu.clone(),
+            pipeline,
+            tile_bytes: crate::DEFAULT_TILE_BYTES,
+        })
+    }
+
+    /// The same kernel with at most `bytes` of output per dispatch (at least one z-slice);
+    /// the results do not depend on it.
+    pub fn with_tile_bytes(mut self, bytes: u64) -> Self {
+        self.tile_bytes = bytes.max(1);
+        self
+    }
+
+    /// The estimator's distances at every point of `grid` (x fastest), as fractal-core's
+    /// `DistanceEstimator::<f32>::distance_batch` computes them at [`Grid3::points`].
+    ///
+    /// # Errors
+    /// [`Error::LimitExceeded`] for more than [`MAX_GRID_POINTS`] points (before allocating)
+    /// or slices wider than a dispatch; [`Error::Unsupported`] for a non-finite grid;
+    /// [`Error::Gpu`], [`Error::DeviceLost`], [`Error::ReadBack`] from the device.
+    pub fn distances<F>(&self, fractal: &F, grid: &Grid3) -> Result<Vec<f32>, Error>
+    where
+        F: GpuDistanceEstimator + ?Sized,
+    {
+        grid.check()?;
+        if grid.is_empty() {
+            return Ok(Vec::new());
+        }
+        let gpu = &self.gpu;
+        let limits = gpu.limits();
+        let [nx, ny, nz] = grid.dims;
+        let max_groups = limits.max_compute_workgroups_per_dimension;
+        if ny.div_ceil(crate::tile::WORKGROUP) > max_groups {
+            return Err(Error::LimitExceeded {
+                what: "workgroups along a slice's y",
+                requested: u64::from(ny.div_ceil(crate::tile::WORKGROUP)),
+                limit: u64::from(max_groups),
+            });
+        }
+        let slice_bytes = u64::from(nx) * u64::from(ny) * 4;
+        let planned = Tiles::plan(nz, nx, slice_bytes, self.tile_bytes, limits)?;
+        // The z dimension of a dispatch counts slices one per workgroup.
+        let tiles = Tiles {
+            rows: nz,
+            per_tile: planned.per_tile.min(max_groups),
+        };
+        let mut params = fractal.fractal3d_params()?;
+        params.nx = nx;
+        params.ny = ny;
+        params.nz = nz;
+        let tile_bytes = slice_bytes * u64::from(tiles.per_tile);
+        let total = grid.len();
+        let mut out: Vec<f32> = Vec::new();
+        out.try_reserve_exact(usize::try_from(total).unwrap_or(usize::MAX))
+            .map_err(|_| Error::LimitExceeded {
+                what: "bytes of distances",
+                requested: total * 4,
+                limit: isize::MAX as u64,
+            })?;
+        let device = gpu.device();
+        let coords = grid.coordinates();
+        let (uniform, coords, output, staging) = gpu.scoped("buffer creation", || {
+            use wgpu::util::DeviceExt;
+            let uniform = device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("fractal3d params"),
+                size: size_of::<Fractal3dParams>() as u64,
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            });
+            let coords = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("grid coordinates"),
+                contents: bytemuck::cast_slice(&coords),
+                usage: wgpu::BufferUsages::STORAGE,
+            });
+            let output = device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("fractal3d distances"),
+                size: tile_bytes,
+                usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+                mapped_at_creation: false,
+            });
+            let staging = device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("fractal3d read-back"),
+                size: tile_bytes,
+                usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            });
+            (uniform, coords, output, staging)
+        })?;
+        let bind_group = gpu.scoped("bind group creation", || {
+            device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("fractal3d bindings"),
+                layout: &self.pipeline.get_bind_group_layout(0),
+                entries: &[
+                    wgpu::BindGroupEntry {
+                        binding: 0,
+                        resource: uniform.as_entire_binding(),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 1,
+                        resource: output.as_entire_binding(),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 2,
+                        resource: coords.as_entire_binding(),
+                    },
+                ],
+            })
+        })?;
+        for (start, count) in tiles.iter() {
+            params.z_start = start;
+            params.z_count = count;
+            let bytes = slice_bytes * u64::from(count);
+            gpu.scoped("dispatch", || {
+                gpu.queue()
+                    .write_buffer(&uniform, 0, bytemuck::bytes_of(&params));
+                let mut encoder = device.create_command_encoder(&Default::default());
+                {
+                    let mut pass = encoder.begin_compute_pass(&Default::default());
+                    pass.set_pipeline(&self.pipeline);
+                    pass.set_bind_group(0, &bind_group, &[]);
+                    let (gx, gy) = Tiles::groups(nx, ny);
+                    pass.dispatch_workgroups(gx, gy, count);
+                }
+                encoder.copy_buffer_to_buffer(&output, 0, &staging, 0, bytes);
+                gpu.queue().submit([encoder.finish()]);
+            })?;
+            out.extend(bytemuck::pod_collect_to_vec::<u8, f32>(
+                &gpu.read(&staging, bytes)?,
+            ));
+        }
+        Ok(out)
+    }
+}
