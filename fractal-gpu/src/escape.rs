@@ -12,7 +12,7 @@ use crate::layout::{
     family, flags,
 };
 use crate::tile::Tiles;
-use crate::{Error, GpuContext};
+use crate::{Error, GpuContext, dispatch};
 
 mod sealed {
     pub trait Sealed {}
@@ -336,24 +336,12 @@ impl EscapeKernel {
     /// [`Error::Gpu`] when the driver rejects the shader or a pipeline,
     /// [`Error::DeviceLost`] when the device is gone.
     pub fn new(gpu: &GpuContext) -> Result<Self, Error> {
-        let device = gpu.device();
-        let (samples, pixels) = gpu.scoped("escape pipeline creation", || {
-            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some("fractal-gpu escape"),
-                source: wgpu::ShaderSource::Wgsl(crate::wgsl::ESCAPE.into()),
-            });
-            let pipeline = |entry: &str| {
-                device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-                    label: Some(entry),
-                    layout: None,
-                    module: &module,
-                    entry_point: Some(entry),
-                    compilation_options: Default::default(),
-                    cache: None,
-                })
-            };
-            (pipeline("escape_samples"), pipeline("colour_pixels"))
-        })?;
+        let [samples, pixels] = dispatch::compile(
+            gpu,
+            "fractal-gpu escape",
+            crate::wgsl::ESCAPE,
+            ["escape_samples", "colour_pixels"],
+        )?;
         Ok(Self {
             gpu: gpu.clone(),
             samples,
@@ -441,7 +429,7 @@ impl EscapeKernel {
     fn run(
         &self,
         pipeline: &wgpu::ComputePipeline,
-        mut params: EscapeParams,
+        params: EscapeParams,
         view: &Viewport,
         columns: u32,
         rows: u32,
@@ -451,109 +439,50 @@ impl EscapeKernel {
         let gpu = &self.gpu;
         let row_bytes = u64::from(columns) * item;
         let tiles = Tiles::plan(rows, columns, row_bytes, self.tile_bytes, gpu.limits())?;
-        let tile_bytes = row_bytes * u64::from(tiles.per_tile);
-        let total = row_bytes * u64::from(rows);
-        let mut out = Vec::new();
-        out.try_reserve_exact(usize::try_from(total).unwrap_or(usize::MAX))
-            .map_err(|_| Error::LimitExceeded {
-                what: "bytes of output",
-                requested: total,
-                limit: isize::MAX as u64,
-            })?;
-        let device = gpu.device();
         let coords = if params.flags & flags::ROTATED == 0 {
             sample_coordinates(view)
         } else {
             vec![0.0]
         };
-        let (uniform, coords, output, staging, colour_buffer) =
-            gpu.scoped("buffer creation", || {
-                use wgpu::util::DeviceExt;
-                let uniform = device.create_buffer(&wgpu::BufferDescriptor {
-                    label: Some("escape params"),
-                    size: size_of::<EscapeParams>() as u64,
-                    usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-                    mapped_at_creation: false,
-                });
-                let coords = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                    label: Some("sample coordinates"),
-                    contents: bytemuck::cast_slice(&coords),
-                    usage: wgpu::BufferUsages::STORAGE,
-                });
-                let output = device.create_buffer(&wgpu::BufferDescriptor {
-                    label: Some("escape output"),
-                    size: tile_bytes,
-                    usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
-                    mapped_at_creation: false,
-                });
-                let staging = device.create_buffer(&wgpu::BufferDescriptor {
-                    label: Some("escape read-back"),
-                    size: tile_bytes,
-                    usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-                    mapped_at_creation: false,
-                });
-                let colour_buffer = colour.map(|c| {
-                    device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                        label: Some("colour params"),
-                        contents: bytemuck::bytes_of(&c),
-                        usage: wgpu::BufferUsages::UNIFORM,
-                    })
-                });
-                (uniform, coords, output, staging, colour_buffer)
-            })?;
-        let bind_group = gpu.scoped("bind group creation", || {
-            let mut entries = vec![
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: uniform.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: coords.as_entire_binding(),
-                },
-            ];
-            match &colour_buffer {
-                None => entries.push(wgpu::BindGroupEntry {
-                    binding: 2,
-                    resource: output.as_entire_binding(),
-                }),
-                Some(c) => {
-                    entries.push(wgpu::BindGroupEntry {
-                        binding: 3,
-                        resource: c.as_entire_binding(),
-                    });
-                    entries.push(wgpu::BindGroupEntry {
-                        binding: 4,
-                        resource: output.as_entire_binding(),
-                    });
-                }
-            }
-            device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("escape bindings"),
-                layout: &pipeline.get_bind_group_layout(0),
-                entries: &entries,
+        let coords = dispatch::input(
+            gpu,
+            "sample coordinates",
+            bytemuck::cast_slice(&coords),
+            wgpu::BufferUsages::STORAGE,
+        )?;
+        let colour = colour
+            .map(|c| {
+                dispatch::input(
+                    gpu,
+                    "colour params",
+                    bytemuck::bytes_of(&c),
+                    wgpu::BufferUsages::UNIFORM,
+                )
             })
-        })?;
-        for (start, count) in tiles.iter() {
-            params.row_start = start;
-            params.row_count = count;
-            let bytes = row_bytes * u64::from(count);
-            gpu.scoped("dispatch", || {
-                gpu.queue()
-                    .write_buffer(&uniform, 0, bytemuck::bytes_of(&params));
-                let mut encoder = device.create_command_encoder(&Default::default());
-                {
-                    let mut pass = encoder.begin_compute_pass(&Default::default());
-                    pass.set_pipeline(pipeline);
-                    pass.set_bind_group(0, &bind_group, &[]);
-                    let (gx, gy) = Tiles::groups(columns, count);
-                    pass.dispatch_workgroups(gx, gy, 1);
-                }
-                encoder.copy_buffer_to_buffer(&output, 0, &staging, 0, bytes);
-                gpu.queue().submit([encoder.finish()]);
-            })?;
-            out.extend_from_slice(&gpu.read(&staging, bytes)?);
+            .transpose()?;
+        let mut inputs = vec![(1, &coords)];
+        if let Some(c) = &colour {
+            inputs.push((3, c));
         }
-        Ok(out)
+        dispatch::Tiled {
+            pipeline,
+            params,
+            inputs: &inputs,
+            output_binding: if colour.is_some() { 4 } else { 2 },
+            tiles,
+            row_bytes,
+        }
+        .run(
+            gpu,
+            |p, start, count| {
+                p.row_start = start;
+                p.row_count = count;
+            },
+            |_, _, _| {},
+            |count| {
+                let (x, y) = Tiles::groups(columns, count);
+                (x, y, 1)
+            },
+        )
     }
 }

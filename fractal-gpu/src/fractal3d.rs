@@ -9,7 +9,7 @@ use fractal_core::{
 };
 
 use crate::tile::Tiles;
-use crate::{Error, GpuContext};
+use crate::{Error, GpuContext, dispatch};
 
 /// Most points one grid may have (2²⁷, half a gigabyte of distances); checked before
 /// anything is allocated.
@@ -325,21 +325,12 @@ impl Fractal3dKernel {
     /// # Errors
     /// [`Error::Gpu`] when the driver rejects the shader, [`Error::DeviceLost`].
     pub fn new(gpu: &GpuContext) -> Result<Self, Error> {
-        let device = gpu.device();
-        let pipeline = gpu.scoped("fractal3d pipeline creation", || {
-            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some("fractal-gpu fractal3d"),
-                source: wgpu::ShaderSource::Wgsl(crate::wgsl::FRACTAL3D.into()),
-            });
-            device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-                label: Some("fractal3d_grid"),
-                layout: None,
-                module: &module,
-                entry_point: Some("fractal3d_grid"),
-                compilation_options: Default::default(),
-                cache: None,
-            })
-        })?;
+        let [pipeline] = dispatch::compile(
+            gpu,
+            "fractal-gpu fractal3d",
+            crate::wgsl::FRACTAL3D,
+            ["fractal3d_grid"],
+        )?;
         Ok(Self {
             gpu: gpu.clone(),
             pipeline,
@@ -391,86 +382,32 @@ impl Fractal3dKernel {
         params.nx = nx;
         params.ny = ny;
         params.nz = nz;
-        let tile_bytes = slice_bytes * u64::from(tiles.per_tile);
-        let total = grid.len();
-        let mut out: Vec<f32> = Vec::new();
-        out.try_reserve_exact(usize::try_from(total).unwrap_or(usize::MAX))
-            .map_err(|_| Error::LimitExceeded {
-                what: "bytes of distances",
-                requested: total * 4,
-                limit: isize::MAX as u64,
-            })?;
-        let device = gpu.device();
-        let coords = grid.coordinates();
-        let (uniform, coords, output, staging) = gpu.scoped("buffer creation", || {
-            use wgpu::util::DeviceExt;
-            let uniform = device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some("fractal3d params"),
-                size: size_of::<Fractal3dParams>() as u64,
-                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            });
-            let coords = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some("grid coordinates"),
-                contents: bytemuck::cast_slice(&coords),
-                usage: wgpu::BufferUsages::STORAGE,
-            });
-            let output = device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some("fractal3d distances"),
-                size: tile_bytes,
-                usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
-                mapped_at_creation: false,
-            });
-            let staging = device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some("fractal3d read-back"),
-                size: tile_bytes,
-                usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            });
-            (uniform, coords, output, staging)
-        })?;
-        let bind_group = gpu.scoped("bind group creation", || {
-            device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("fractal3d bindings"),
-                layout: &self.pipeline.get_bind_group_layout(0),
-                entries: &[
-                    wgpu::BindGroupEntry {
-                        binding: 0,
-                        resource: uniform.as_entire_binding(),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 1,
-                        resource: output.as_entire_binding(),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 2,
-                        resource: coords.as_entire_binding(),
-                    },
-                ],
-            })
-        })?;
-        for (start, count) in tiles.iter() {
-            params.z_start = start;
-            params.z_count = count;
-            let bytes = slice_bytes * u64::from(count);
-            gpu.scoped("dispatch", || {
-                gpu.queue()
-                    .write_buffer(&uniform, 0, bytemuck::bytes_of(&params));
-                let mut encoder = device.create_command_encoder(&Default::default());
-                {
-                    let mut pass = encoder.begin_compute_pass(&Default::default());
-                    pass.set_pipeline(&self.pipeline);
-                    pass.set_bind_group(0, &bind_group, &[]);
-                    let (gx, gy) = Tiles::groups(nx, ny);
-                    pass.dispatch_workgroups(gx, gy, count);
-                }
-                encoder.copy_buffer_to_buffer(&output, 0, &staging, 0, bytes);
-                gpu.queue().submit([encoder.finish()]);
-            })?;
-            out.extend(bytemuck::pod_collect_to_vec::<u8, f32>(
-                &gpu.read(&staging, bytes)?,
-            ));
+        let coords = dispatch::input(
+            gpu,
+            "grid coordinates",
+            bytemuck::cast_slice(&grid.coordinates()),
+            wgpu::BufferUsages::STORAGE,
+        )?;
+        let bytes = dispatch::Tiled {
+            pipeline: &self.pipeline,
+            params,
+            inputs: &[(2, &coords)],
+            output_binding: 1,
+            tiles,
+            row_bytes: slice_bytes,
         }
-        Ok(out)
+        .run(
+            gpu,
+            |p, start, count| {
+                p.z_start = start;
+                p.z_count = count;
+            },
+            |_, _, _| {},
+            |count| {
+                let (x, y) = Tiles::groups(nx, ny);
+                (x, y, count)
+            },
+        )?;
+        Ok(bytemuck::pod_collect_to_vec(&bytes))
     }
 }

@@ -2,6 +2,7 @@
 #![cfg_attr(docsrs, feature(doc_cfg))]
 
 mod context;
+mod dispatch;
 mod error;
 mod escape;
 mod fractal3d;

@@ -17,7 +17,7 @@ use fractal_noise::{
 use crate::layout::{MAX_NOISE_OCTAVES, noise_kernel, noise_sum};
 pub use crate::layout::{NoiseAxis, NoiseField, NoiseParams};
 use crate::tile::Tiles;
-use crate::{DEFAULT_TILE_BYTES, Error, GpuContext};
+use crate::{DEFAULT_TILE_BYTES, Error, GpuContext, dispatch};
 
 /// The largest magnitude of a lattice coordinate the noise kernel accepts, 2⁵¹: beyond it an
 /// f64 has no fraction left (fractal-noise's `split`), so the CPU's noise there is a function
@@ -567,24 +567,12 @@ impl NoiseKernel {
     /// [`Error::Gpu`] when the driver rejects the shader or a pipeline,
     /// [`Error::DeviceLost`] when the device is gone.
     pub fn new(gpu: &GpuContext) -> Result<Self, Error> {
-        let device = gpu.device();
-        let (fill2, fill3) = gpu.scoped("noise pipeline creation", || {
-            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some("fractal-gpu noise"),
-                source: wgpu::ShaderSource::Wgsl(crate::wgsl::NOISE.into()),
-            });
-            let pipeline = |entry: &str| {
-                device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-                    label: Some(entry),
-                    layout: None,
-                    module: &module,
-                    entry_point: Some(entry),
-                    compilation_options: Default::default(),
-                    cache: None,
-                })
-            };
-            (pipeline("fill_2d"), pipeline("fill_3d"))
-        })?;
+        let [fill2, fill3] = dispatch::compile(
+            gpu,
+            "fractal-gpu noise",
+            crate::wgsl::NOISE,
+            ["fill_2d", "fill_3d"],
+        )?;
         Ok(Self {
             gpu: gpu.clone(),
             fill2,
@@ -629,7 +617,7 @@ impl NoiseKernel {
         let rows = grid_rows(grid)?;
         let row_bytes = u64::from(columns) * 4;
         let tiles = Tiles::plan(rows, columns, row_bytes, self.tile_bytes, gpu.limits())?;
-        let mut setup = noise.noise_setup(grid)?;
+        let setup = noise.noise_setup(grid)?;
         let axes_bytes = (setup.axes.len() * size_of::<NoiseAxis>()) as u64;
         let axes_limit = gpu
             .limits()
@@ -649,80 +637,34 @@ impl NoiseKernel {
                 requested: grid.len() as u64 * 4,
                 limit: isize::MAX as u64,
             })?;
-        let tile_bytes = row_bytes * u64::from(tiles.per_tile);
-        let device = gpu.device();
-        let (uniform, axes, output, staging) = gpu.scoped("buffer creation", || {
-            use wgpu::util::DeviceExt;
-            let uniform = device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some("noise params"),
-                size: size_of::<NoiseParams>() as u64,
-                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            });
-            let axes = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some("noise coordinate streams"),
-                contents: bytemuck::cast_slice(&setup.axes),
-                usage: wgpu::BufferUsages::STORAGE,
-            });
-            let output = device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some("noise output"),
-                size: tile_bytes,
-                usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
-                mapped_at_creation: false,
-            });
-            let staging = device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some("noise read-back"),
-                size: tile_bytes,
-                usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            });
-            (uniform, axes, output, staging)
-        })?;
+        let axes = dispatch::input(
+            gpu,
+            "noise coordinate streams",
+            bytemuck::cast_slice(&setup.axes),
+            wgpu::BufferUsages::STORAGE,
+        )?;
         let pipeline = if D == 2 { &self.fill2 } else { &self.fill3 };
-        let bind_group = gpu.scoped("bind group creation", || {
-            device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("noise bindings"),
-                layout: &pipeline.get_bind_group_layout(0),
-                entries: &[
-                    wgpu::BindGroupEntry {
-                        binding: 0,
-                        resource: uniform.as_entire_binding(),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 1,
-                        resource: axes.as_entire_binding(),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 2,
-                        resource: output.as_entire_binding(),
-                    },
-                ],
-            })
-        })?;
-        for (start, count) in tiles.iter() {
-            setup.params.row_start = start;
-            setup.params.row_count = count;
-            let bytes = row_bytes * u64::from(count);
-            gpu.scoped("dispatch", || {
-                gpu.queue()
-                    .write_buffer(&uniform, 0, bytemuck::bytes_of(&setup.params));
-                let mut encoder = device.create_command_encoder(&Default::default());
-                {
-                    let mut pass = encoder.begin_compute_pass(&Default::default());
-                    pass.set_pipeline(pipeline);
-                    pass.set_bind_group(0, &bind_group, &[]);
-                    let (gx, gy) = Tiles::groups(columns, count);
-                    pass.dispatch_workgroups(gx, gy, 1);
-                }
-                encoder.copy_buffer_to_buffer(&output, 0, &staging, 0, bytes);
-                gpu.queue().submit([encoder.finish()]);
-            })?;
-            let data = gpu.read(&staging, bytes)?;
-            out.extend(
-                data.chunks_exact(4)
-                    .map(|b| f32::from_ne_bytes([b[0], b[1], b[2], b[3]])),
-            );
+        let bytes = dispatch::Tiled {
+            pipeline,
+            params: setup.params,
+            inputs: &[(1, &axes)],
+            output_binding: 2,
+            tiles,
+            row_bytes,
         }
+        .run(
+            gpu,
+            |p, start, count| {
+                p.row_start = start;
+                p.row_count = count;
+            },
+            |_, _, _| {},
+            |count| {
+                let (x, y) = Tiles::groups(columns, count);
+                (x, y, 1)
+            },
+        )?;
+        out.extend(bytemuck::pod_collect_to_vec::<u8, f32>(&bytes));
         Ok(out)
     }
 }

@@ -20,7 +20,7 @@ use glam::{Vec2, Vec3};
 
 use crate::layout::{SdfGridParams, SdfPointParams};
 use crate::tile::{Tiles, WORKGROUP};
-use crate::{DEFAULT_TILE_BYTES, Error, GpuContext, Grid3};
+use crate::{DEFAULT_TILE_BYTES, Error, GpuContext, Grid3, dispatch};
 
 /// The most points one [`SceneKernel::grid`] or [`SceneKernel::points`] call evaluates:
 /// fractal-sdf's [`MAX_MESH_SAMPLES`] (`2²⁶`, 256 MiB of distances), the most samples its
@@ -1005,68 +1005,35 @@ impl SceneKernel {
         for axis in 0..3 {
             coords.extend((0..grid.dims[axis]).map(|i| grid.coordinate(axis, i)));
         }
-        let tile_bytes = slice_bytes * u64::from(tiles.per_tile);
-        let device = gpu.device();
-        let (uniform, coords, output, staging) = gpu.scoped("buffer creation", || {
-            use wgpu::util::DeviceExt;
-            let uniform = device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some("scene grid params"),
-                size: size_of::<SdfGridParams>() as u64,
-                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            });
-            let coords = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some("scene grid coordinates"),
-                contents: bytemuck::cast_slice(&coords),
-                usage: wgpu::BufferUsages::STORAGE,
-            });
-            let (output, staging) = output_buffers(device, tile_bytes);
-            (uniform, coords, output, staging)
-        })?;
-        let bind_group = gpu.scoped("bind group creation", || {
-            device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("scene grid bindings"),
-                layout: &self.grid.get_bind_group_layout(0),
-                entries: &[
-                    wgpu::BindGroupEntry {
-                        binding: 0,
-                        resource: uniform.as_entire_binding(),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 1,
-                        resource: output.as_entire_binding(),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 2,
-                        resource: coords.as_entire_binding(),
-                    },
-                ],
-            })
-        })?;
+        let coords = dispatch::input(
+            gpu,
+            "scene grid coordinates",
+            bytemuck::cast_slice(&coords),
+            wgpu::BufferUsages::STORAGE,
+        )?;
         let mut params = SdfGridParams::zeroed();
         (params.nx, params.ny, params.nz) = (nx, ny, nz);
-        for (start, count) in tiles.iter() {
-            params.z_start = start;
-            params.z_count = count;
-            let bytes = slice_bytes * u64::from(count);
-            gpu.scoped("dispatch", || {
-                gpu.queue()
-                    .write_buffer(&uniform, 0, bytemuck::bytes_of(&params));
-                let mut encoder = device.create_command_encoder(&Default::default());
-                {
-                    let mut pass = encoder.begin_compute_pass(&Default::default());
-                    pass.set_pipeline(&self.grid);
-                    pass.set_bind_group(0, &bind_group, &[]);
-                    let (gx, gy) = Tiles::groups(nx, ny);
-                    pass.dispatch_workgroups(gx, gy, count);
-                }
-                encoder.copy_buffer_to_buffer(&output, 0, &staging, 0, bytes);
-                gpu.queue().submit([encoder.finish()]);
-            })?;
-            out.extend(bytemuck::pod_collect_to_vec::<u8, f32>(
-                &gpu.read(&staging, bytes)?,
-            ));
+        let bytes = dispatch::Tiled {
+            pipeline: &self.grid,
+            params,
+            inputs: &[(2, &coords)],
+            output_binding: 1,
+            tiles,
+            row_bytes: slice_bytes,
         }
+        .run(
+            gpu,
+            |p, start, count| {
+                p.z_start = start;
+                p.z_count = count;
+            },
+            |_, _, _| {},
+            |count| {
+                let (x, y) = Tiles::groups(nx, ny);
+                (x, y, count)
+            },
+        )?;
+        out.extend(bytemuck::pod_collect_to_vec::<u8, f32>(&bytes));
         Ok(out)
     }
 
