@@ -31,7 +31,7 @@ pub use limits::{
 pub use symbols::{ModuleBuf, Symbols};
 
 use crate::error::Error;
-use crate::word::Word;
+use crate::word::{SymbolVec, Word};
 use constants::Constants;
 use context::Ignore;
 use d0l::D0lTable;
@@ -55,7 +55,7 @@ pub const DEFAULT_ANGLE: f64 = 90.0;
 /// assert_eq!(koch.angle(), 90.0);
 /// let word = koch.derive(koch.iterations().unwrap_or(0))?;
 /// // Each F becomes 8 F's: 4 · 8⁴ segments.
-/// assert_eq!(word.symbols().iter().filter(|&&c| c == 'F').count(), 4 * 8usize.pow(4));
+/// assert_eq!(word.symbols().iter().filter(|&c| c == 'F').count(), 4 * 8usize.pow(4));
 /// # Ok::<(), fractal_lsys::Error>(())
 /// ```
 ///
@@ -75,6 +75,8 @@ pub struct LSystem {
     rules: Rules,
     ignore_table: Ignore,
     d0l: Option<D0lTable>,
+    /// Whether the axiom and every successor are ASCII, and so every derived word.
+    ascii: bool,
 }
 
 /// Checks a number of derivation steps against `limits`.
@@ -90,8 +92,8 @@ fn check_steps(n: u32, limits: &Limits) -> Result<(), Error> {
 }
 
 /// A non-parametric word from its symbols.
-fn plain_word(symbols: Vec<char>) -> Word {
-    Word::from_parts(symbols, Vec::new(), Vec::new()).unwrap_or_default()
+fn plain_word(symbols: SymbolVec) -> Word {
+    Word::from_symbol_vec(symbols)
 }
 
 /// Rewrites word number `step` once, by the D0L table or the general engine.
@@ -133,7 +135,7 @@ impl LSystem {
         let rules = Rules::build(p.productions)?;
         let mut kind = LSystemKind {
             parametric: p.axiom.is_parametric(),
-            bracketed: p.axiom.symbols().contains(&'['),
+            bracketed: p.axiom.symbols().contains('['),
             ..LSystemKind::default()
         };
         for prod in &rules.productions {
@@ -149,6 +151,11 @@ impl LSystem {
                     .any(|pat| matches!(pat, Pat::Module { arity, .. } if *arity > 0));
             kind.bracketed |= prod.successor.iter().any(|m| m.symbol == '[');
         }
+        let ascii = p.axiom.as_ascii().is_some()
+            && rules
+                .productions
+                .iter()
+                .all(|prod| prod.successor.iter().all(|m| m.symbol.is_ascii()));
         let d0l = kind
             .is_d0l()
             .then(|| D0lTable::new(&rules, p.axiom.symbols()));
@@ -166,6 +173,7 @@ impl LSystem {
             kind,
             rules,
             d0l,
+            ascii,
         })
     }
 
@@ -285,7 +293,7 @@ impl LSystem {
             });
         }
         if let Some(table) = &self.d0l {
-            let mut buf = Vec::new();
+            let mut buf = SymbolVec::new(self.ascii);
             table.derive_into(n, &mut buf, limits)?;
             buf.shrink_to_fit();
             return Ok(plain_word(buf));
@@ -316,7 +324,7 @@ impl LSystem {
     /// for n in 0..8 {
     ///     sierpinski.derive_into(n, &mut word, &Limits::default())?;
     ///     // Each segment becomes three: 3ⁿ segments.
-    ///     let segments = word.symbols().iter().filter(|c| matches!(c, 'L' | 'R')).count();
+    ///     let segments = word.symbols().iter().filter(|&c| matches!(c, 'L' | 'R')).count();
     ///     assert_eq!(segments, 3usize.pow(n));
     /// }
     /// # Ok::<(), fractal_lsys::Error>(())
@@ -331,7 +339,7 @@ impl LSystem {
             return Ok(());
         };
         check_steps(n, limits)?;
-        let (mut buf, ends, params) = core::mem::take(out).into_parts();
+        let (mut buf, ends, params) = core::mem::take(out).into_storage();
         match table.derive_into(n, &mut buf, limits) {
             Ok(()) => {
                 *out = plain_word(buf);
@@ -339,7 +347,7 @@ impl LSystem {
             }
             Err(e) => {
                 // The buffer is untouched on error: put the word back together.
-                *out = Word::from_parts(buf, ends, params).unwrap_or_default();
+                *out = Word::from_storage(buf, ends, params).unwrap_or_default();
                 Err(e)
             }
         }

@@ -13,7 +13,7 @@ mod turtle;
 mod word;
 
 pub use error::{Error, Position};
-pub use word::{Module, Word};
+pub use word::{Module, SymbolIter, SymbolSlice, Word};
 
 pub use grammar::{
     DEFAULT_ANGLE, DEFAULT_MAX_BYTES, DEFAULT_MAX_MODULES, DEFAULT_MAX_STEPS, Derivation, LSystem,

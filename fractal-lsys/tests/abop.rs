@@ -36,7 +36,7 @@ fn recurrence(axiom: &str, productions: &[(char, &str)], n: u32) -> BTreeMap<cha
 
 fn counts_of(word: &Word) -> BTreeMap<char, u128> {
     let mut counts: BTreeMap<char, u128> = BTreeMap::new();
-    for &c in word.symbols() {
+    for c in word.chars() {
         *counts.entry(c).or_default() += 1;
     }
     counts
@@ -44,7 +44,7 @@ fn counts_of(word: &Word) -> BTreeMap<char, u128> {
 
 fn max_bracket_depth(word: &Word) -> usize {
     let (mut depth, mut max) = (0usize, 0usize);
-    for &c in word.symbols() {
+    for c in word.chars() {
         match c {
             '[' => {
                 depth += 1;
@@ -299,8 +299,8 @@ fn stochastic_plant_of_figure_1_27_draws_with_the_published_probabilities() {
     assert!(sys.kind().stochastic);
     for seed in [0u64, 1, 2, 12345] {
         let word = sys.clone().with_seed(seed).derive(1).unwrap();
-        let plus = word.symbols().iter().filter(|&&c| c == '+').count() as f64;
-        let minus = word.symbols().iter().filter(|&&c| c == '-').count() as f64;
+        let plus = word.chars().filter(|&c| c == '+').count() as f64;
+        let minus = word.chars().filter(|&c| c == '-').count() as f64;
         let total = f64::from(n);
         let n1 = plus + minus - total;
         let n2 = total - minus;

@@ -420,6 +420,69 @@ fn eager_lazy_and_stepwise_derivations_agree() {
     }
 }
 
+/// D0L productions: a predecessor and its successor.
+type Rules<'a> = &'a [(char, &'a str)];
+
+/// D0L rewriting by its definition: every symbol replaced by its successor at once.
+fn rewritten(axiom: &str, rules: Rules<'_>, n: u32) -> String {
+    let mut word = axiom.to_string();
+    for _ in 0..n {
+        word = word
+            .chars()
+            .map(|c| {
+                rules
+                    .iter()
+                    .find(|r| r.0 == c)
+                    .map_or(c.to_string(), |r| r.1.to_string())
+            })
+            .collect();
+    }
+    word
+}
+
+#[test]
+fn d0l_words_are_bytes_for_ascii_grammars_and_chars_otherwise() {
+    // Successors longer than one block copy (16 bytes, 8 chars), symbols without
+    // productions, and Unicode symbols in the successors only (an ASCII axiom rewritten by
+    // a table of chars) or in the axiom too.
+    let cases: [(&str, Rules<'_>, bool); 4] = [
+        (
+            "A",
+            &[('A', "AB-CDEFGHIJKLMNOPQRSTUVWXYZ+A"), ('B', "BA")],
+            true,
+        ),
+        ("F-F", &[('F', "F[+F]F\u{3a9}F")], false),
+        (
+            "\u{394}x",
+            &[('\u{394}', "\u{394}x\u{394}"), ('x', "[\u{e9}]")],
+            false,
+        ),
+        ("X", &[('X', "F[+X]F[-X]+X"), ('F', "FF")], true),
+    ];
+    for (axiom, rules, ascii) in cases {
+        let mut text = format!("axiom: {axiom}\n");
+        for (pred, succ) in rules {
+            text.push_str(&format!("{pred} -> {succ}\n"));
+        }
+        let sys = parse(&text);
+        assert!(sys.kind().is_d0l(), "{text}");
+        let mut into = Word::from_symbols("stale \u{2212} contents");
+        let steps: Vec<Word> = sys.derivation().take(6).collect::<Result<_, _>>().unwrap();
+        for n in 0..6 {
+            let expected = rewritten(axiom, rules, n);
+            let word = sys.derive(n).unwrap();
+            assert_eq!(word.to_string(), expected, "{text} n = {n}");
+            assert_eq!(word.len(), expected.chars().count());
+            assert_eq!(word.chars().collect::<String>(), expected);
+            assert_eq!(word.as_ascii().is_some(), ascii, "{text} n = {n}");
+            assert_eq!(steps[n as usize], word, "{text} n = {n}");
+            assert_eq!(streamed(&sys, n).unwrap(), word, "{text} n = {n}");
+            sys.derive_into(n, &mut into, &Limits::default()).unwrap();
+            assert_eq!(into, word, "{text} n = {n}");
+        }
+    }
+}
+
 #[test]
 fn stochastic_derivations_are_reproducible_and_depend_on_the_seed() {
     let sys = parse(STOCHASTIC);
@@ -528,18 +591,38 @@ fn d0l_growth_is_refused_before_allocating() {
             ..
         })
     ));
+    // The buffer holds word 10 (1024 symbols), word 9 (512) and a block of padding after
+    // each: 16 symbols of one byte for an ASCII alphabet, 8 of four bytes (`char`s)
+    // otherwise. Word 10 alone with its padding (1040 bytes) fits 1500 bytes, the buffer
+    // does not.
     let bytes = Limits {
-        max_bytes: 1 << 12,
+        max_bytes: 1500,
         ..Limits::default()
     };
-    assert!(matches!(
-        sys.derive_with(10, &bytes),
-        Err(Error::LimitExceeded {
+    assert_eq!(
+        sys.derive_with(10, &bytes).unwrap_err(),
+        Error::LimitExceeded {
             what: "derived word (bytes)",
-            limit: 4096,
-            ..
-        })
-    ));
+            limit: 1500,
+            requested: 1024 + 512 + 2 * 16,
+        }
+    );
+    // Word 9 and word 8 fit: 512 + 256 + 2 · 16 bytes.
+    assert_eq!(sys.derive_with(9, &bytes).unwrap().len(), 512);
+    let unicode = parse("axiom: F\nF -> FF\nG -> \u{e9}");
+    let bytes = Limits {
+        max_bytes: 6000,
+        ..Limits::default()
+    };
+    assert_eq!(
+        unicode.derive_with(10, &bytes).unwrap_err(),
+        Error::LimitExceeded {
+            what: "derived word (bytes)",
+            limit: 6000,
+            requested: (1024 + 512 + 2 * 8) * 4,
+        }
+    );
+    assert_eq!(unicode.derive_with(9, &bytes).unwrap().len(), 512);
     // The axiom itself counts.
     let none = Limits {
         max_modules: 0,

@@ -73,6 +73,25 @@ fn quadratic_koch_island_closes() {
 }
 
 #[test]
+fn words_of_chars_draw_as_words_of_bytes() {
+    // ABOP prints `−` (U+2212) for `-`, and symbols that are not commands (here `x` and
+    // `Ω`) do nothing: the quadratic Koch island drawn from a word stored as `char`s is the
+    // closed curve of 4·8² segments that the ASCII word gives.
+    let ascii = rewrite("F-F-F-F", &[('F', "F-F+Fx+FF-F-F+F")], 2);
+    let unicode = rewrite(
+        "F\u{2212}F-F-F",
+        &[('F', "F\u{2212}F+F\u{3a9}+FF-F-F+F")],
+        2,
+    );
+    let (a, u) = (Word::from_symbols(&ascii), Word::from_symbols(&unicode));
+    assert!(a.as_ascii().is_some() && u.as_ascii().is_none());
+    let (da, du) = (draw(90.0, &ascii), draw(90.0, &unicode));
+    assert_eq!(du.segments().len(), 4 * 8 * 8);
+    assert_eq!(du.end_state().position, DVec2::ZERO);
+    assert_eq!(da.segments(), du.segments());
+}
+
+#[test]
 fn dragon_curve_draws_with_two_symbols() {
     // ABOP Fig. 1.10b with Fl, Fr written L, R: L -> L+R+, R -> -L-R, δ = 90°. The dragon
     // of order n has 2^n unit segments, never runs along an edge twice, and ends at

@@ -3,12 +3,12 @@
 
 use super::Limits;
 use crate::error::Error;
-use crate::word::Word;
+use crate::word::{SymbolVec, Word};
 
 /// Symbols, parameter ends and parameters of a word being built (the layout of [`Word`]).
 #[derive(Clone, Debug, Default)]
 pub(super) struct Buf {
-    pub(super) symbols: Vec<char>,
+    symbols: SymbolVec,
     ends: Vec<u32>,
     params: Vec<f64>,
     /// Whether `ends` is kept (the system is parametric).
@@ -24,9 +24,11 @@ fn exceeded(what: &'static str, limit: usize, requested: usize) -> Error {
 }
 
 impl Buf {
-    /// An empty buffer; `parametric` keeps parameter offsets.
-    pub(super) fn new(parametric: bool) -> Self {
+    /// An empty buffer; `parametric` keeps parameter offsets, `ascii` stores the symbols as
+    /// bytes (until one that is not ASCII is pushed).
+    pub(super) fn new(parametric: bool, ascii: bool) -> Self {
         Self {
+            symbols: SymbolVec::new(ascii),
             parametric,
             ..Self::default()
         }
@@ -34,7 +36,7 @@ impl Buf {
 
     /// A buffer holding the modules of `word`.
     pub(super) fn from_word(word: &Word, parametric: bool) -> Self {
-        let mut b = Self::new(parametric);
+        let mut b = Self::new(parametric, word.as_ascii().is_some());
         for m in word.iter() {
             b.push(m.symbol, m.params);
         }
@@ -55,7 +57,7 @@ impl Buf {
 
     /// Module `i`: its symbol and parameters.
     pub(super) fn get(&self, i: usize) -> Option<(char, &[f64])> {
-        let symbol = *self.symbols.get(i)?;
+        let symbol = self.symbols.view().get(i)?;
         if !self.parametric {
             return Some((symbol, &[]));
         }
@@ -79,8 +81,13 @@ impl Buf {
         }
     }
 
+    /// The bytes of one module's symbol and parameter end.
+    fn module_bytes(&self) -> usize {
+        self.symbols.symbol_bytes() + if self.parametric { size_of::<u32>() } else { 0 }
+    }
+
     fn bytes(&self, modules: usize, params: usize) -> Option<usize> {
-        let per_module = size_of::<char>() + if self.parametric { size_of::<u32>() } else { 0 };
+        let per_module = self.module_bytes();
         modules
             .checked_mul(per_module)?
             .checked_add(params.checked_mul(size_of::<f64>())?)
@@ -143,7 +150,7 @@ impl Buf {
             ));
         }
         if need_m > self.symbols.capacity() {
-            let per_module = size_of::<char>() + if self.parametric { size_of::<u32>() } else { 0 };
+            let per_module = self.module_bytes();
             let params_bytes = self.params.capacity().saturating_mul(size_of::<f64>());
             let by_bytes = limits.max_bytes.saturating_sub(params_bytes) / per_module;
             let target = self
@@ -160,10 +167,7 @@ impl Buf {
             }
         }
         if self.parametric && need_p > self.params.capacity() {
-            let module_bytes = self
-                .symbols
-                .capacity()
-                .saturating_mul(size_of::<char>() + size_of::<u32>());
+            let module_bytes = self.symbols.capacity().saturating_mul(self.module_bytes());
             let by_bytes = limits.max_bytes.saturating_sub(module_bytes) / size_of::<f64>();
             let target = self
                 .params
@@ -186,7 +190,7 @@ impl Buf {
             self.ends
         };
         let len = self.symbols.len();
-        Word::from_parts(self.symbols, ends, self.params)
+        Word::from_storage(self.symbols, ends, self.params)
             .ok_or_else(|| exceeded("derived word (parameter offsets)", u32::MAX as usize, len))
     }
 }

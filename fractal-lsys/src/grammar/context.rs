@@ -16,7 +16,7 @@
 //! parameters as the pattern has formal parameters; those are bound to the parameters.
 
 use super::rules::Pat;
-use crate::word::Word;
+use crate::word::{SymbolSlice, Word};
 
 /// For every `[` the index of its `]` and vice versa (`u32::MAX` for other symbols and
 /// unmatched brackets).
@@ -29,11 +29,18 @@ const NONE: u32 = u32::MAX;
 
 impl Brackets {
     /// Matches the brackets of `symbols` in one pass.
-    pub(super) fn new(symbols: &[char]) -> Self {
+    pub(super) fn new(symbols: SymbolSlice<'_>) -> Self {
+        match symbols {
+            SymbolSlice::Ascii(s) => Self::of(s),
+            SymbolSlice::Chars(s) => Self::of(s),
+        }
+    }
+
+    fn of<S: Copy + Into<char>>(symbols: &[S]) -> Self {
         let mut partner = vec![NONE; symbols.len()];
         let mut open: Vec<usize> = Vec::new();
         for (i, &c) in symbols.iter().enumerate() {
-            match c {
+            match c.into() {
                 '[' => open.push(i),
                 ']' => {
                     if let Some(j) = open.pop() {
@@ -95,9 +102,16 @@ impl Ignore {
     }
 }
 
-/// Compares module `j` of `word` with a pattern module and binds its parameters.
-fn bind(word: &Word, j: usize, symbol: char, arity: u8, slot: u16, vars: &mut [f64]) -> bool {
-    if word.symbols().get(j) != Some(&symbol) {
+/// Compares module `j` of `word` (whose symbols are `symbols`) with a pattern module and
+/// binds its parameters.
+fn bind<S: Copy + Into<char>>(
+    word: &Word,
+    symbols: &[S],
+    j: usize,
+    (symbol, arity, slot): (char, u8, u16),
+    vars: &mut [f64],
+) -> bool {
+    if symbols.get(j).map(|&c| c.into()) != Some(symbol) {
         return false;
     }
     let params = word.params(j);
@@ -133,15 +147,35 @@ impl Context<'_> {
         ignore: &Ignore,
         vars: &mut [f64],
     ) -> bool {
-        (left.is_empty() || matches_left(self, left, ignore, vars))
-            && (right.is_empty() || matches_right(self, right, ignore, vars))
+        (left.is_empty() || self.matches_left(left, ignore, vars))
+            && (right.is_empty() || self.matches_right(right, ignore, vars))
+    }
+
+    fn matches_left(self, pattern: &[Pat], ignore: &Ignore, vars: &mut [f64]) -> bool {
+        match self.word.symbols() {
+            SymbolSlice::Ascii(s) => matches_left(self, s, pattern, ignore, vars),
+            SymbolSlice::Chars(s) => matches_left(self, s, pattern, ignore, vars),
+        }
+    }
+
+    fn matches_right(self, pattern: &[Pat], ignore: &Ignore, vars: &mut [f64]) -> bool {
+        match self.word.symbols() {
+            SymbolSlice::Ascii(s) => matches_right(self, s, pattern, ignore, vars),
+            SymbolSlice::Chars(s) => matches_right(self, s, pattern, ignore, vars),
+        }
     }
 }
 
-/// Whether the left context `pattern` (modules only) holds before the module of `ctx`.
-fn matches_left(ctx: Context<'_>, pattern: &[Pat], ignore: &Ignore, vars: &mut [f64]) -> bool {
+/// Whether the left context `pattern` (modules only) holds before the module of `ctx`,
+/// whose word's symbols are `symbols`.
+fn matches_left<S: Copy + Into<char>>(
+    ctx: Context<'_>,
+    symbols: &[S],
+    pattern: &[Pat],
+    ignore: &Ignore,
+    vars: &mut [f64],
+) -> bool {
     let Context { word, brackets, .. } = ctx;
-    let symbols = word.symbols();
     let mut j = ctx.index;
     for pat in pattern.iter().rev() {
         let Pat::Module {
@@ -157,7 +191,9 @@ fn matches_left(ctx: Context<'_>, pattern: &[Pat], ignore: &Ignore, vars: &mut [
                 return false;
             }
             j -= 1;
-            let c = symbols[j];
+            let Some(c) = symbols.get(j).map(|&c| c.into()) else {
+                return false;
+            };
             if c == ']' {
                 match brackets.partner(j) {
                     Some(open) => j = open,
@@ -168,7 +204,7 @@ fn matches_left(ctx: Context<'_>, pattern: &[Pat], ignore: &Ignore, vars: &mut [
             if c == '[' || ignore.contains(c) {
                 continue;
             }
-            if !bind(word, j, symbol, arity, slot, vars) {
+            if !bind(word, symbols, j, (symbol, arity, slot), vars) {
                 return false;
             }
             break;
@@ -177,21 +213,25 @@ fn matches_left(ctx: Context<'_>, pattern: &[Pat], ignore: &Ignore, vars: &mut [
     true
 }
 
-/// Whether the right context `pattern` holds after the module of `ctx`.
-fn matches_right(ctx: Context<'_>, pattern: &[Pat], ignore: &Ignore, vars: &mut [f64]) -> bool {
+/// Whether the right context `pattern` holds after the module of `ctx`, whose word's
+/// symbols are `symbols`.
+fn matches_right<S: Copy + Into<char>>(
+    ctx: Context<'_>,
+    symbols: &[S],
+    pattern: &[Pat],
+    ignore: &Ignore,
+    vars: &mut [f64],
+) -> bool {
     let Context { word, brackets, .. } = ctx;
-    let symbols = word.symbols();
+    let at = |j: usize| symbols.get(j).map(|&c| c.into());
     let mut j = ctx.index + 1;
     for pat in pattern {
         match *pat {
             Pat::Open => {
-                while symbols
-                    .get(j)
-                    .is_some_and(|&c| c != '[' && ignore.contains(c))
-                {
+                while at(j).is_some_and(|c| c != '[' && ignore.contains(c)) {
                     j += 1;
                 }
-                if symbols.get(j) != Some(&'[') {
+                if at(j) != Some('[') {
                     return false;
                 }
                 j += 1;
@@ -199,7 +239,7 @@ fn matches_right(ctx: Context<'_>, pattern: &[Pat], ignore: &Ignore, vars: &mut 
             Pat::Close => {
                 // Skip the rest of the branch entered by the pattern's `[`.
                 loop {
-                    match symbols.get(j) {
+                    match at(j) {
                         None => return false,
                         Some('[') => match brackets.partner(j) {
                             Some(close) => j = close + 1,
@@ -219,17 +259,17 @@ fn matches_right(ctx: Context<'_>, pattern: &[Pat], ignore: &Ignore, vars: &mut 
                 slot,
             } => {
                 loop {
-                    match symbols.get(j) {
+                    match at(j) {
                         None | Some(']') => return false,
                         Some('[') => match brackets.partner(j) {
                             Some(close) => j = close + 1,
                             None => return false,
                         },
-                        Some(&c) if ignore.contains(c) => j += 1,
+                        Some(c) if ignore.contains(c) => j += 1,
                         Some(_) => break,
                     }
                 }
-                if !bind(word, j, symbol, arity, slot, vars) {
+                if !bind(word, symbols, j, (symbol, arity, slot), vars) {
                     return false;
                 }
                 j += 1;

@@ -15,7 +15,7 @@ use super::buf::Buf;
 use super::context::{Brackets, Context};
 use super::rules::Production;
 use crate::error::Error;
-use crate::word::Word;
+use crate::word::{SymbolSlice, Word};
 
 fn splitmix64(mut z: u64) -> u64 {
     z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
@@ -63,6 +63,20 @@ impl<'a> Engine<'a> {
     /// [`Error::LimitExceeded`] when the next word would exceed `limits`,
     /// [`Error::Eval`] when a condition or a successor parameter is not finite.
     pub(super) fn step(&mut self, input: &Word, step: u32, limits: &Limits) -> Result<Word, Error> {
+        match input.symbols() {
+            SymbolSlice::Ascii(s) => self.step_over(input, s, step, limits),
+            SymbolSlice::Chars(s) => self.step_over(input, s, step, limits),
+        }
+    }
+
+    /// [`Engine::step`] with the symbols of `input` as they are stored.
+    fn step_over<S: Copy + Into<char>>(
+        &mut self,
+        input: &Word,
+        symbols: &[S],
+        step: u32,
+        limits: &Limits,
+    ) -> Result<Word, Error> {
         let sys = self.sys;
         let mut rng = step_rng(sys.seed, step);
         let brackets = if sys.kind.context_sensitive {
@@ -70,11 +84,12 @@ impl<'a> Engine<'a> {
         } else {
             Brackets::default()
         };
-        let mut out = Buf::new(sys.kind.parametric);
+        let mut out = Buf::new(sys.kind.parametric, sys.ascii);
         // An upper bound on the next word, to allocate once when it fits the limits.
         let mut bound_modules = 0usize;
         let mut bound_params = 0usize;
-        for (i, &c) in input.symbols().iter().enumerate() {
+        for (i, &c) in symbols.iter().enumerate() {
+            let c: char = c.into();
             let own = input.params(i).len();
             let (m, p) = sys
                 .rules
@@ -84,14 +99,14 @@ impl<'a> Engine<'a> {
             bound_params = bound_params.saturating_add(p);
         }
         out.reserve_bound(bound_modules, bound_params, limits);
-        for (i, &c) in input.symbols().iter().enumerate() {
+        for (i, &c) in symbols.iter().enumerate() {
             let ctx = Context {
                 word: input,
                 index: i,
                 brackets: &brackets,
             };
             self.apply(
-                c,
+                c.into(),
                 input.params(i),
                 Some(ctx),
                 &mut rng,

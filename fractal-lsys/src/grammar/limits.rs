@@ -34,12 +34,14 @@ pub const DEFAULT_MAX_STEPS: u32 = 1 << 16;
 /// exhausting memory.
 ///
 /// `max_modules` bounds every word of the derivation. `max_bytes` bounds the memory of a
-/// word: its symbols, parameter offsets and parameters, 4 + 4 + 8 bytes for a module with
-/// one parameter, 4 bytes for a module of a non-parametric word.
+/// word: its symbols, parameter offsets and parameters. A symbol takes 1 byte when the
+/// grammar's axiom and successors are all ASCII (so every word it derives is) and 4 bytes
+/// (a `char`) otherwise; a parameter offset 4 and a parameter 8. So a module with one
+/// parameter takes 1 + 4 + 8 bytes, a module of a non-parametric ASCII word 1 byte.
 ///
 /// * D0L systems: the exact lengths of all words are known from the symbol counts before
 ///   anything is rewritten, and the one buffer that holds the last word and the one before
-///   it (4 bytes a module) is what `max_bytes` bounds.
+///   it (with a few symbols of padding each) is what `max_bytes` bounds.
 /// * Other systems: each new word is bounded on its own, checked before each successor is
 ///   appended; while a step is computed the previous word is alive too (and, for
 ///   context-sensitive systems, a bracket table of 4 bytes a module), so the peak is about

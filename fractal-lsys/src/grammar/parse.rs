@@ -555,7 +555,8 @@ fn parse_axiom(cur: &mut Cursor<'_>, constants: &Constants) -> Result<Word, Erro
         "axiom",
     )?;
     let parametric = modules.iter().any(|m| !m.args.is_empty());
-    let mut word = Buf::new(parametric);
+    let ascii = modules.iter().all(|m| m.symbol.is_ascii());
+    let mut word = Buf::new(parametric, ascii);
     let mut params = Vec::new();
     for m in modules {
         params.clear();

@@ -146,7 +146,7 @@ impl<'a> Symbols<'a> {
                     brackets,
                     rng: step_rng(sys.seed, n - 1),
                     index: 0,
-                    buf: Buf::new(sys.kind.parametric),
+                    buf: Buf::new(sys.kind.parametric, sys.ascii),
                     pos: 0,
                 }))
             }
@@ -180,7 +180,8 @@ impl Tree<'_> {
                 return Some(Ok(m));
             }
             if self.levels.len() <= k + 1 {
-                self.levels.push(Buf::new(self.engine.sys.kind.parametric));
+                let sys = self.engine.sys;
+                self.levels.push(Buf::new(sys.kind.parametric, sys.ascii));
                 self.next.push(0);
             }
             let target = &mut self.levels[k + 1];
@@ -205,7 +206,7 @@ impl Last<'_> {
                 self.pos += 1;
                 return Some(Ok(ModuleBuf::new(symbol, params)));
             }
-            let symbol = *self.word.symbols().get(self.index)?;
+            let symbol = self.word.symbol(self.index)?;
             self.buf.clear();
             self.pos = 0;
             let ctx = Context {
@@ -244,7 +245,7 @@ impl Iterator for Symbols<'_> {
                     stack.pop();
                     continue;
                 }
-                let c = table.flat.get(top.0 as usize).copied().unwrap_or('\0');
+                let c = table.flat_symbol(top.0 as usize);
                 top.0 += 1;
                 if depth > *n {
                     break Some(Ok(ModuleBuf::new(c, &[])));

@@ -3,6 +3,8 @@
 //! Built once per turtle; interpretation then costs one array load per ASCII symbol (a short
 //! linear search for the rare non-ASCII ones).
 
+use crate::SymbolSlice;
+
 /// What the turtle does for one symbol.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Action {
@@ -131,11 +133,18 @@ impl SymbolTable {
 
     /// How many of `symbols` are drawn (the exact segment count of a word) and how many are
     /// instanced.
-    pub(crate) fn count(&self, symbols: &[char]) -> (usize, usize) {
+    pub(crate) fn count(&self, symbols: SymbolSlice<'_>) -> (usize, usize) {
+        match symbols {
+            SymbolSlice::Ascii(s) => self.count_in(s),
+            SymbolSlice::Chars(s) => self.count_in(s),
+        }
+    }
+
+    fn count_in<S: Copy + Into<char>>(&self, symbols: &[S]) -> (usize, usize) {
         let mut draws = 0usize;
         let mut instances = 0usize;
         for &c in symbols {
-            match self.get(c) {
+            match self.get(c.into()) {
                 Action::Draw => draws += 1,
                 Action::Instance(_) => instances += 1,
                 _ => {}
@@ -194,6 +203,10 @@ mod tests {
         assert_eq!(t.get('A'), Action::Instance(0));
         assert_eq!(t.get('\u{2212}'), Action::TurnRight);
         assert_eq!(t.get('é'), Action::Ignore);
-        assert_eq!(t.count(&['F', 'A', 'x', '+']), (2, 1));
+        assert_eq!(t.count(SymbolSlice::Ascii(b"FAx+")), (2, 1));
+        assert_eq!(
+            t.count(SymbolSlice::Chars(&['F', 'A', 'x', '+', '\u{2212}'])),
+            (2, 1)
+        );
     }
 }

@@ -6,7 +6,7 @@
 //! each interpreter gets its own monomorphised, inlined copy.
 
 use super::limits::check_room;
-use crate::{Error, Word};
+use crate::{Error, SymbolSlice, Word};
 
 /// A polygon between `{` and `}`: its vertices so far, the colour index and bracket depth at
 /// `{`, and the module index of the `{`.
@@ -176,17 +176,31 @@ pub(crate) trait ApplyModule {
     fn apply_module(&mut self, index: usize, symbol: char, params: &[f64]) -> Result<(), Error>;
 }
 
-/// Feeds every module of `word` to `it`, stopping at the first error. A word without
-/// parameters gets a loop with constant empty parameters.
+/// Feeds every module of `word` to `it`, stopping at the first error. The storage of the
+/// symbols and whether there are parameters are matched once, so each of the four cases is
+/// a loop of its own over a plain slice (a word without parameters gets constant empty
+/// parameters).
 #[inline(always)]
 pub(crate) fn for_each_module<A: ApplyModule>(it: &mut A, word: &Word) -> Result<(), Error> {
+    match word.symbols() {
+        SymbolSlice::Ascii(s) => feed_all(it, word, s),
+        SymbolSlice::Chars(s) => feed_all(it, word, s),
+    }
+}
+
+#[inline(always)]
+fn feed_all<A: ApplyModule, S: Copy + Into<char>>(
+    it: &mut A,
+    word: &Word,
+    symbols: &[S],
+) -> Result<(), Error> {
     if word.is_parametric() {
-        for (i, &c) in word.symbols().iter().enumerate() {
-            it.apply_module(i, c, word.params(i))?;
+        for (i, &c) in symbols.iter().enumerate() {
+            it.apply_module(i, c.into(), word.params(i))?;
         }
     } else {
-        for (i, &c) in word.symbols().iter().enumerate() {
-            it.apply_module(i, c, &[])?;
+        for (i, &c) in symbols.iter().enumerate() {
+            it.apply_module(i, c.into(), &[])?;
         }
     }
     Ok(())
