@@ -389,6 +389,30 @@ fn histograms_count_every_point_in_view() {
 }
 
 #[test]
+fn one_pixel_counts_the_points_of_each_map_exactly() {
+    // A single pixel that holds the whole fern (its published box −2.182 < x < 2.6558,
+    // 0 ≤ y < 9.9983, with room to spare) sees every point, and the per-map counts are the
+    // map choices of the chaos game with the same settings. Map 2 makes 85 % of 300 000
+    // points, far past the 65 535 of a 16-bit count, and an odd number of chunks of
+    // unequal lengths is run.
+    let fern = Preset2::Fern.ifs();
+    let pixel = view(0.25, 5.0, 12.0, 1, 1);
+    let s = ChaosSettings::new(4 * CHAOS_CHUNK + 37_000).with_seed(3);
+    let n = s.points;
+    let (_, maps) = fern.chaos_game_with_maps(&s).expect("points");
+    let d = fern.map_density(&s, &pixel).expect("density");
+    for m in 0..4u8 {
+        let made = maps.iter().filter(|&&i| i == m).count() as u32;
+        assert_eq!(d.count(0, 0, u32::from(m)), made, "map {m}");
+    }
+    assert!(d.count(0, 0, 1) > 200_000);
+    assert_eq!(d.total(0, 0), n);
+    let h = fern.histogram(&s, &pixel).expect("histogram");
+    assert_eq!(h.total(), n);
+    assert_eq!(h.get(0, 0), Some(n as u32));
+}
+
+#[test]
 fn colours_are_the_hit_weighted_average_of_the_map_colours() {
     // Map 0 fills the left half of the segment, map 1 the right half: a 2 × 1 image has a
     // pure colour per pixel; one pixel straddling both gets the average.

@@ -50,9 +50,12 @@ impl<A: AffineMap + Default> Chain<A> {
     ) {
         let mut rng = Pcg64Mcg::seed_from_u64(seed);
         let mut p = self.start;
+        // Borrowed once, so the loop holds the addresses instead of reading them through
+        // `self` after every store the visits make.
+        let (maps, table): (&[A; MAX_MAPS], &AliasTable) = (&self.maps, &self.table);
         let step = |p: A::Point, r: u32| {
-            let i = self.table.pick(r);
-            (self.maps[usize::from(i)].apply(p), i)
+            let i = table.pick(r);
+            (maps[usize::from(i)].apply(p), i)
         };
         for _ in 0..transient / 2 {
             let r = rng.next_u64();

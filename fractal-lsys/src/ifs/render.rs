@@ -210,20 +210,21 @@ pub fn map_colours(n: usize) -> Vec<Rgb> {
         .collect()
 }
 
-/// A density the chaos game counts its points into, bin by bin.
+/// A density the chaos game counts its points into: one `u32` count per cell.
 trait Density: Send {
-    /// Counts a point of map `map` in bin `bin` (nothing for a bin past the end).
-    fn add(&mut self, bin: usize, map: u8);
-    /// Adds the counts of `other`, a density of the same size.
+    /// Whether there is a cell per bin and map (bin after bin) rather than one per bin.
+    const BY_MAP: bool;
+    /// The counts.
+    fn cells(&mut self) -> &mut [u32];
+    /// Adds the counts of `other`, a density of the same size (saturating at `u32::MAX`).
     fn merge_from(&mut self, other: Self);
 }
 
 impl Density for Histogram {
-    #[inline(always)]
-    fn add(&mut self, bin: usize, _map: u8) {
-        if let Some(c) = self.counts_mut().get_mut(bin) {
-            *c = c.saturating_add(1);
-        }
+    const BY_MAP: bool = false;
+
+    fn cells(&mut self) -> &mut [u32] {
+        self.counts_mut()
     }
 
     fn merge_from(&mut self, other: Self) {
@@ -232,12 +233,10 @@ impl Density for Histogram {
 }
 
 impl Density for MapDensity {
-    #[inline(always)]
-    fn add(&mut self, bin: usize, map: u8) {
-        let n = self.maps as usize;
-        if let Some(c) = self.counts.get_mut(bin * n + usize::from(map)) {
-            *c = c.saturating_add(1);
-        }
+    const BY_MAP: bool = true;
+
+    fn cells(&mut self) -> &mut [u32] {
+        &mut self.counts
     }
 
     fn merge_from(&mut self, other: Self) {
@@ -245,32 +244,89 @@ impl Density for MapDensity {
     }
 }
 
+/// A density being counted and the number of points counted into it so far.
+struct Tally<T> {
+    density: T,
+    points: u64,
+}
+
 /// Accumulates a chaos game whose points are already in bin coordinates (`Chain` of
-/// conjugated maps) or are projected into them by `to_bin`.
+/// conjugated maps) or are projected into them by `to_bin` (`None`: dropped), into
+/// densities made by `init`; `maps` is the number of maps of the chain.
+///
+/// Each worker thread counts into a density of its own. While it has counted at most
+/// `u32::MAX` points no cell can overflow, so a point costs one plain increment; past that
+/// (more than 4 · 10⁹ points on one thread) the increments saturate at `u32::MAX`, as the
+/// merge does.
 fn accumulate<A, F, T>(
     chain: &Chain<A>,
     settings: &ChaosSettings,
+    maps: usize,
     init: impl Fn() -> T + Sync,
     to_bin: F,
 ) -> T
 where
     A: AffineMap + Default,
-    F: Fn(A::Point) -> Option<usize> + Sync,
+    F: Fn(A::Point) -> Option<usize> + Sync + Copy,
     T: Density,
 {
+    accumulate_exactly(chain, settings, maps, init, to_bin, u64::from(u32::MAX))
+}
+
+/// [`accumulate`], with plain increments while a density has counted at most `exact`
+/// points (at most `u32::MAX`, so that no count can overflow; smaller in tests).
+fn accumulate_exactly<A, F, T>(
+    chain: &Chain<A>,
+    settings: &ChaosSettings,
+    maps: usize,
+    init: impl Fn() -> T + Sync,
+    to_bin: F,
+    exact: u64,
+) -> T
+where
+    A: AffineMap + Default,
+    F: Fn(A::Point) -> Option<usize> + Sync + Copy,
+    T: Density,
+{
+    let exact = exact.min(u64::from(u32::MAX));
+    let to_cell = move |p: A::Point, i: u8| {
+        let b = to_bin(p)?;
+        Some(if T::BY_MAP {
+            b * maps + usize::from(i)
+        } else {
+            b
+        })
+    };
     fold_chunks(
         settings.chunks(),
-        init,
-        |acc, k| {
-            let seed = chunk_seed(settings.seed, k);
-            chain.run(seed, settings.transient, settings.chunk_len(k), |p, i| {
-                if let Some(b) = to_bin(p) {
-                    acc.add(b, i);
-                }
-            });
+        || Tally {
+            density: init(),
+            points: 0,
         },
-        T::merge_from,
+        |tally, k| {
+            let seed = chunk_seed(settings.seed, k);
+            let len = settings.chunk_len(k);
+            tally.points = tally.points.saturating_add(len);
+            // The slice is taken once per chunk, so the loop keeps it in registers.
+            let cells = tally.density.cells();
+            if tally.points <= exact {
+                // No cell holds more than the points counted: it cannot wrap.
+                chain.run(seed, settings.transient, len, move |p, i| {
+                    if let Some(c) = to_cell(p, i).and_then(|c| cells.get_mut(c)) {
+                        *c = c.wrapping_add(1);
+                    }
+                });
+            } else {
+                chain.run(seed, settings.transient, len, move |p, i| {
+                    if let Some(c) = to_cell(p, i).and_then(|c| cells.get_mut(c)) {
+                        *c = c.saturating_add(1);
+                    }
+                });
+            }
+        },
+        |acc, other| acc.density.merge_from(other.density),
     )
+    .density
 }
 
 /// The chain of `ifs` conjugated by the map to the bins of `view`: it runs in bin
@@ -298,7 +354,8 @@ impl Ifs2 {
     /// compares. The points are those of [`Ifs2::chaos_game`] up to rounding (the same
     /// chunks, seeds and map choices); counts are integers, so the histogram is
     /// bit-identical on any number of threads. Each worker thread fills a histogram of its
-    /// own (4 bytes a pixel); they are added at the end.
+    /// own (4 bytes a pixel) with plain increments (saturating ones only past `u32::MAX`
+    /// points on one thread, where a count could overflow); they are added at the end.
     ///
     /// ```
     /// use fractal_lsys::{ChaosSettings, Preset2};
@@ -374,7 +431,8 @@ impl Ifs2 {
     ) -> T {
         let chain = binned_chain(self, view);
         let w = view.width();
-        accumulate(&chain, settings, init, |q| bin(q, w))
+        let maps = self.maps().len();
+        accumulate(&chain, settings, maps, init, move |q| bin(q, w))
     }
 }
 
@@ -492,7 +550,8 @@ impl Ifs3 {
         let chain = self.chain();
         let proj = Projection::new(view, check_rotation(rotation)?, false);
         let w = view.width();
-        Ok(accumulate(&chain, settings, init, |p| {
+        let maps = self.maps().len();
+        Ok(accumulate(&chain, settings, maps, init, move |p| {
             bin(proj.apply(p), w)
         }))
     }
@@ -504,5 +563,32 @@ impl Ifs3 {
             .map(AffineMap::fixed_point)
             .unwrap_or_default();
         Chain::new(self.maps(), self.probabilities(), start)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{CHAOS_CHUNK, Preset2};
+
+    #[test]
+    fn saturating_counts_past_the_exact_points_agree_with_plain_ones() {
+        // Plain increments for the first 1 000 points of each worker, saturating ones after
+        // (what happens past u32::MAX points): no count is near u32::MAX, so both are the
+        // same counts.
+        let fern = Preset2::Fern.ifs();
+        let view = Viewport::new(Complex64::new(0.25, 5.0), 10.5, 40, 60).expect("view");
+        let s = ChaosSettings::new(3 * CHAOS_CHUNK + 5).with_seed(2);
+        let chain = binned_chain(&fern, &view);
+        let w = view.width();
+        let maps = fern.maps().len();
+        let plain = fern.histogram(&s, &view).expect("histogram");
+        let init = || Histogram::for_view(&view);
+        let saturating = accumulate_exactly(&chain, &s, maps, init, move |q| bin(q, w), 1000);
+        assert_eq!(saturating, plain);
+        assert_eq!(plain.total(), s.points);
+        let init = || MapDensity::empty(w, view.height(), maps as u32);
+        let by_map = accumulate_exactly(&chain, &s, maps, init, move |q| bin(q, w), 0);
+        assert_eq!(by_map, fern.map_density(&s, &view).expect("density"));
     }
 }
