@@ -268,9 +268,11 @@ impl LSystem {
     /// Word `n` of the derivation from the axiom, each word checked against `limits`
     /// before it is allocated.
     ///
-    /// D0L systems are rewritten through a per-symbol successor table: the lengths of all
-    /// words are computed first from the symbol counts (and checked), one buffer is
-    /// allocated for the last two words, and each step fills it with block copies. Other
+    /// D0L systems are rewritten through per-symbol successor tables (of one step and, when
+    /// the successors stay short, of several at once): the lengths of all words are
+    /// computed first from the symbol counts (and checked), one buffer is allocated for the
+    /// last word and the word its last step rewrites, and each step fills it with block
+    /// copies. Other
     /// systems go through the general rewriter, which checks the limits before each
     /// successor is appended. To derive repeatedly without allocating, use
     /// [`LSystem::derive_into`].
@@ -314,7 +316,8 @@ impl LSystem {
     /// `*out = self.derive_with(n, limits)?`.
     ///
     /// After a D0L derivation `out` keeps the capacity of the derivation buffer (the last
-    /// word and the one before it), so [`Word::heap_bytes`] is more than the word needs.
+    /// word and the word its last step rewrote), so [`Word::heap_bytes`] is more than the
+    /// word needs.
     ///
     /// ```
     /// use fractal_lsys::{LSystem, Limits, Word};

@@ -444,7 +444,8 @@ fn rewritten(axiom: &str, rules: Rules<'_>, n: u32) -> String {
 fn d0l_words_are_bytes_for_ascii_grammars_and_chars_otherwise() {
     // Successors longer than one block copy (16 bytes, 8 chars), symbols without
     // productions, and Unicode symbols in the successors only (an ASCII axiom rewritten by
-    // a table of chars) or in the axiom too.
+    // a table of chars) or in the axiom too. The oracle is the definition: every symbol
+    // replaced by its successor, n times.
     let cases: [(&str, Rules<'_>, bool); 4] = [
         (
             "A",
@@ -467,8 +468,10 @@ fn d0l_words_are_bytes_for_ascii_grammars_and_chars_otherwise() {
         let sys = parse(&text);
         assert!(sys.kind().is_d0l(), "{text}");
         let mut into = Word::from_symbols("stale \u{2212} contents");
-        let steps: Vec<Word> = sys.derivation().take(6).collect::<Result<_, _>>().unwrap();
-        for n in 0..6 {
+        // Up to 9 steps: single steps and the tables of several steps at once, in every
+        // mix (n mod k single steps first).
+        let steps: Vec<Word> = sys.derivation().take(10).collect::<Result<_, _>>().unwrap();
+        for n in 0..10 {
             let expected = rewritten(axiom, rules, n);
             let word = sys.derive(n).unwrap();
             assert_eq!(word.to_string(), expected, "{text} n = {n}");
@@ -591,38 +594,46 @@ fn d0l_growth_is_refused_before_allocating() {
             ..
         })
     ));
-    // The buffer holds word 10 (1024 symbols), word 9 (512) and a block of padding after
-    // each: 16 symbols of one byte for an ASCII alphabet, 8 of four bytes (`char`s)
-    // otherwise. Word 10 alone with its padding (1040 bytes) fits 1500 bytes, the buffer
-    // does not.
+    // A symbol takes a byte for an ASCII alphabet and four (a `char`) otherwise, and a
+    // word a block of padding more: 16 bytes, or 8 chars. Word 10 has 1024 symbols, so
+    // alone it takes 1040 bytes as bytes and 4128 as chars.
     let bytes = Limits {
-        max_bytes: 1500,
+        max_bytes: 1039,
         ..Limits::default()
     };
     assert_eq!(
         sys.derive_with(10, &bytes).unwrap_err(),
         Error::LimitExceeded {
             what: "derived word (bytes)",
-            limit: 1500,
-            requested: 1024 + 512 + 2 * 16,
+            limit: 1039,
+            requested: 1024 + 16,
         }
     );
-    // Word 9 and word 8 fit: 512 + 256 + 2 · 16 bytes.
-    assert_eq!(sys.derive_with(9, &bytes).unwrap().len(), 512);
+    // The derivation buffer holds word 10 and one earlier word, each with its padding:
+    // never more than word 10 and word 9.
+    let two = Limits {
+        max_bytes: 1024 + 512 + 2 * 16,
+        ..Limits::default()
+    };
+    assert_eq!(sys.derive_with(10, &two).unwrap().len(), 1024);
     let unicode = parse("axiom: F\nF -> FF\nG -> \u{e9}");
     let bytes = Limits {
-        max_bytes: 6000,
+        max_bytes: 4127,
         ..Limits::default()
     };
     assert_eq!(
         unicode.derive_with(10, &bytes).unwrap_err(),
         Error::LimitExceeded {
             what: "derived word (bytes)",
-            limit: 6000,
-            requested: (1024 + 512 + 2 * 8) * 4,
+            limit: 4127,
+            requested: (1024 + 8) * 4,
         }
     );
-    assert_eq!(unicode.derive_with(9, &bytes).unwrap().len(), 512);
+    let two = Limits {
+        max_bytes: (1024 + 512 + 2 * 8) * 4,
+        ..Limits::default()
+    };
+    assert_eq!(unicode.derive_with(10, &two).unwrap().len(), 1024);
     // The axiom itself counts.
     let none = Limits {
         max_modules: 0,

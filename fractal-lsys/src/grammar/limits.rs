@@ -40,8 +40,9 @@ pub const DEFAULT_MAX_STEPS: u32 = 1 << 16;
 /// parameter takes 1 + 4 + 8 bytes, a module of a non-parametric ASCII word 1 byte.
 ///
 /// * D0L systems: the exact lengths of all words are known from the symbol counts before
-///   anything is rewritten, and the one buffer that holds the last word and the one before
-///   it (with a few symbols of padding each) is what `max_bytes` bounds.
+///   anything is rewritten, and the one buffer that holds the last word and the word the
+///   last step rewrites (the one before it, or with a table of several steps an earlier
+///   one), with a few symbols of padding each, is what `max_bytes` bounds.
 /// * Other systems: each new word is bounded on its own, checked before each successor is
 ///   appended; while a step is computed the previous word is alive too (and, for
 ///   context-sensitive systems, a bracket table of 4 bytes a module), so the peak is about
