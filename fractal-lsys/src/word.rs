@@ -246,19 +246,27 @@ impl SymbolVec {
 
     /// Appends `c`, widening the storage to `char`s first if `c` is the first symbol that
     /// is not ASCII.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn push(&mut self, c: char) {
         match self {
-            Self::Ascii(v) => match u8::try_from(c) {
-                Ok(b) if b.is_ascii() => v.push(b),
-                _ => {
-                    let mut wide = Vec::with_capacity(v.capacity().max(v.len() + 1));
-                    wide.extend(v.iter().map(|&b| char::from(b)));
-                    wide.push(c);
-                    *self = Self::Chars(wide);
-                }
-            },
+            // An ASCII char is below 128, so the cast is exact.
+            Self::Ascii(v) if c.is_ascii() => v.push(c as u8),
             Self::Chars(v) => v.push(c),
+            Self::Ascii(_) => self.widen_and_push(c),
+        }
+    }
+
+    /// [`SymbolVec::push`] of the first symbol that is not ASCII: the bytes become `char`s.
+    #[cold]
+    #[inline(never)]
+    fn widen_and_push(&mut self, c: char) {
+        if let Self::Ascii(v) = self {
+            let mut wide = Vec::with_capacity(v.capacity().max(v.len() + 1));
+            wide.extend(v.iter().map(|&b| char::from(b)));
+            *self = Self::Chars(wide);
+        }
+        if let Self::Chars(v) = self {
+            v.push(c);
         }
     }
 

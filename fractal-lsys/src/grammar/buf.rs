@@ -72,6 +72,7 @@ impl Buf {
 
     /// Appends a module (the caller has made room with [`Buf::make_room`] when limits
     /// apply).
+    #[inline(always)]
     pub(super) fn push(&mut self, symbol: char, params: &[f64]) {
         self.symbols.push(symbol);
         if self.parametric {

@@ -230,31 +230,43 @@ impl Last<'_> {
     }
 }
 
+/// The next symbol of a D0L stream expanded to depth `n` by `table`: the stack holds the
+/// range of the successor being read at each level.
+#[inline(always)]
+fn d0l_next(table: &D0lTable, n: usize, stack: &mut Vec<(u32, u32)>) -> Option<char> {
+    loop {
+        let depth = stack.len();
+        let top = stack.last_mut()?;
+        if top.0 >= top.1 {
+            stack.pop();
+            continue;
+        }
+        let c = table.flat_symbol(top.0 as usize);
+        top.0 += 1;
+        if depth > n {
+            return Some(c);
+        }
+        match table.entry(c) {
+            Some(e) if e.rule => stack.push((e.start, e.start.saturating_add(e.len))),
+            _ => return Some(c),
+        }
+    }
+}
+
 impl Iterator for Symbols<'_> {
     type Item = Result<ModuleBuf, Error>;
 
     fn next(&mut self) -> Option<Self::Item> {
+        // The D0L stream first, its module built where it is returned.
+        if let Inner::D0l { table, n, stack } = &mut self.inner {
+            if let Some(c) = d0l_next(table, *n, stack) {
+                return Some(Ok(ModuleBuf::new(c, &[])));
+            }
+            self.inner = Inner::Done;
+            return None;
+        }
         let item = match &mut self.inner {
-            Inner::Done => None,
-            Inner::D0l { table, n, stack } => loop {
-                let depth = stack.len();
-                let Some(top) = stack.last_mut() else {
-                    break None;
-                };
-                if top.0 >= top.1 {
-                    stack.pop();
-                    continue;
-                }
-                let c = table.flat_symbol(top.0 as usize);
-                top.0 += 1;
-                if depth > *n {
-                    break Some(Ok(ModuleBuf::new(c, &[])));
-                }
-                match table.entry(c) {
-                    Some(e) if e.rule => stack.push((e.start, e.start.saturating_add(e.len))),
-                    _ => break Some(Ok(ModuleBuf::new(c, &[]))),
-                }
-            },
+            Inner::Done | Inner::D0l { .. } => None,
             Inner::Tree(tree) => tree.next(),
             Inner::Last(last) => last.next(),
         };
