@@ -80,7 +80,6 @@ pub struct Symbols<'a> {
 
 #[derive(Debug)]
 enum Inner<'a> {
-    Done,
     /// A D0L system: ranges of the successor table, one per level.
     D0l {
         table: &'a D0lTable,
@@ -95,6 +94,8 @@ enum Inner<'a> {
 
 #[derive(Debug)]
 struct Tree<'a> {
+    /// Whether an error has ended the stream.
+    failed: bool,
     engine: Engine<'a>,
     n: usize,
     levels: Vec<Buf>,
@@ -105,6 +106,8 @@ struct Tree<'a> {
 
 #[derive(Debug)]
 struct Last<'a> {
+    /// Whether an error has ended the stream.
+    failed: bool,
     engine: Engine<'a>,
     word: Word,
     brackets: Brackets,
@@ -129,6 +132,7 @@ impl<'a> Symbols<'a> {
             if n == 0 {
                 let engine = Engine::new(sys);
                 Inner::Last(Box::new(Last {
+                    failed: false,
                     engine,
                     word: Word::new(),
                     brackets: Brackets::default(),
@@ -141,6 +145,7 @@ impl<'a> Symbols<'a> {
                 let word = sys.derive_with(n - 1, limits)?;
                 let brackets = Brackets::new(word.symbols());
                 Inner::Last(Box::new(Last {
+                    failed: false,
                     engine: Engine::new(sys),
                     word,
                     brackets,
@@ -152,6 +157,7 @@ impl<'a> Symbols<'a> {
             }
         } else {
             Inner::Tree(Box::new(Tree {
+                failed: false,
                 engine: Engine::new(sys),
                 n: levels,
                 levels: vec![Buf::from_word(&sys.axiom, sys.kind.parametric)],
@@ -166,6 +172,9 @@ impl<'a> Symbols<'a> {
 
 impl Tree<'_> {
     fn next(&mut self) -> Option<Result<ModuleBuf, Error>> {
+        if self.failed {
+            return None;
+        }
         loop {
             let k = self.depth.checked_sub(1)?;
             let i = *self.next.get(k)?;
@@ -173,12 +182,13 @@ impl Tree<'_> {
                 self.depth -= 1;
                 continue;
             };
-            let m = ModuleBuf::new(symbol, params);
             self.next[k] += 1;
             // A symbol without productions stays itself down to the last level.
             if k >= self.n || self.engine.sys.rules.for_symbol(symbol).is_none() {
-                return Some(Ok(m));
+                return Some(Ok(ModuleBuf::new(symbol, params)));
             }
+            // Copied: the next level is rewritten while this one is borrowed.
+            let m = ModuleBuf::new(symbol, params);
             if self.levels.len() <= k + 1 {
                 let sys = self.engine.sys;
                 self.levels.push(Buf::new(sys.kind.parametric, sys.ascii));
@@ -192,6 +202,7 @@ impl Tree<'_> {
                 .engine
                 .apply(m.symbol, m.params(), None, rng, target, None)
             {
+                self.failed = true;
                 return Some(Err(e));
             }
             self.depth += 1;
@@ -201,6 +212,9 @@ impl Tree<'_> {
 
 impl Last<'_> {
     fn next(&mut self) -> Option<Result<ModuleBuf, Error>> {
+        if self.failed {
+            return None;
+        }
         loop {
             if let Some((symbol, params)) = self.buf.get(self.pos) {
                 self.pos += 1;
@@ -223,6 +237,7 @@ impl Last<'_> {
                 &mut self.buf,
                 None,
             ) {
+                self.failed = true;
                 return Some(Err(e));
             }
             self.index += 1;
@@ -256,23 +271,15 @@ fn d0l_next(table: &D0lTable, n: usize, stack: &mut Vec<(u32, u32)>) -> Option<c
 impl Iterator for Symbols<'_> {
     type Item = Result<ModuleBuf, Error>;
 
+    /// Each kind of stream returns its item straight (a module is 136 bytes: an
+    /// intermediate copy of it would cost as much as making it).
     fn next(&mut self) -> Option<Self::Item> {
-        // The D0L stream first, its module built where it is returned.
-        if let Inner::D0l { table, n, stack } = &mut self.inner {
-            if let Some(c) = d0l_next(table, *n, stack) {
-                return Some(Ok(ModuleBuf::new(c, &[])));
+        match &mut self.inner {
+            Inner::D0l { table, n, stack } => {
+                d0l_next(table, *n, stack).map(|c| Ok(ModuleBuf::new(c, &[])))
             }
-            self.inner = Inner::Done;
-            return None;
-        }
-        let item = match &mut self.inner {
-            Inner::Done | Inner::D0l { .. } => None,
             Inner::Tree(tree) => tree.next(),
             Inner::Last(last) => last.next(),
-        };
-        if !matches!(item, Some(Ok(_))) {
-            self.inner = Inner::Done;
         }
-        item
     }
 }
