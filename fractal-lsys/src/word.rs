@@ -229,6 +229,7 @@ impl SymbolVec {
     }
 
     /// The capacity, in symbols.
+    #[inline]
     pub(crate) fn capacity(&self) -> usize {
         match self {
             Self::Ascii(v) => v.capacity(),
@@ -237,6 +238,7 @@ impl SymbolVec {
     }
 
     /// The bytes one symbol takes.
+    #[inline]
     pub(crate) fn symbol_bytes(&self) -> usize {
         match self {
             Self::Ascii(_) => 1,
@@ -270,6 +272,7 @@ impl SymbolVec {
         }
     }
 
+    #[inline]
     pub(crate) fn clear(&mut self) {
         match self {
             Self::Ascii(v) => v.clear(),
@@ -277,6 +280,7 @@ impl SymbolVec {
         }
     }
 
+    #[inline]
     pub(crate) fn reserve(&mut self, additional: usize) {
         match self {
             Self::Ascii(v) => v.reserve(additional),
@@ -284,6 +288,7 @@ impl SymbolVec {
         }
     }
 
+    #[inline]
     pub(crate) fn reserve_exact(&mut self, additional: usize) {
         match self {
             Self::Ascii(v) => v.reserve_exact(additional),
@@ -389,16 +394,19 @@ impl Word {
     }
 
     /// The number of modules.
+    #[inline]
     pub fn len(&self) -> usize {
         self.symbols.len()
     }
 
     /// Whether the word has no modules.
+    #[inline]
     pub fn is_empty(&self) -> bool {
         self.len() == 0
     }
 
     /// Whether any module carries parameters storage (a parametric word).
+    #[inline]
     pub fn is_parametric(&self) -> bool {
         !self.ends.is_empty()
     }
@@ -430,6 +438,7 @@ impl Word {
     }
 
     /// The symbols in order, as `char`s.
+    #[inline]
     pub fn chars(&self) -> SymbolIter<'_> {
         self.symbols().iter()
     }
@@ -449,6 +458,7 @@ impl Word {
     }
 
     /// The parameters of module `i` (empty when it has none or `i` is out of range).
+    #[inline]
     pub fn params(&self, i: usize) -> &[f64] {
         if self.ends.is_empty() || i >= self.ends.len() {
             return &[];
@@ -458,6 +468,7 @@ impl Word {
     }
 
     /// Module `i`, if there is one.
+    #[inline]
     pub fn get(&self, i: usize) -> Option<Module<'_>> {
         let symbol = self.symbol(i)?;
         Some(Module {

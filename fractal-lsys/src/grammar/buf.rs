@@ -44,11 +44,13 @@ impl Buf {
     }
 
     /// The number of modules.
+    #[inline]
     pub(super) fn len(&self) -> usize {
         self.symbols.len()
     }
 
     /// Removes every module, keeping the memory.
+    #[inline]
     pub(super) fn clear(&mut self) {
         self.symbols.clear();
         self.ends.clear();
@@ -56,6 +58,7 @@ impl Buf {
     }
 
     /// Module `i`: its symbol and parameters.
+    #[inline]
     pub(super) fn get(&self, i: usize) -> Option<(char, &[f64])> {
         let symbol = self.symbols.view().get(i)?;
         if !self.parametric {
@@ -83,10 +86,12 @@ impl Buf {
     }
 
     /// The bytes of one module's symbol and parameter end.
+    #[inline]
     fn module_bytes(&self) -> usize {
         self.symbols.symbol_bytes() + if self.parametric { size_of::<u32>() } else { 0 }
     }
 
+    #[inline]
     fn bytes(&self, modules: usize, params: usize) -> Option<usize> {
         let per_module = self.module_bytes();
         modules
