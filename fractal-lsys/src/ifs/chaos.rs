@@ -50,9 +50,11 @@ impl<A: AffineMap + Default> Chain<A> {
     ) {
         let mut rng = Pcg64Mcg::seed_from_u64(seed);
         let mut p = self.start;
-        // Borrowed once, so the loop holds the addresses instead of reading them through
-        // `self` after every store the visits make.
-        let (maps, table): (&[A; MAX_MAPS], &AliasTable) = (&self.maps, &self.table);
+        // The maps borrowed once and the alias table copied (1.3 KiB a chain of thousands
+        // of points), so the loop holds their addresses and the column count in registers
+        // instead of reading them again after every store the visits make.
+        let maps: &[A; MAX_MAPS] = &self.maps;
+        let table = &self.table.clone();
         let step = |p: A::Point, r: u32| {
             let i = table.pick(r);
             (maps[usize::from(i)].apply(p), i)
