@@ -420,6 +420,72 @@ fn eager_lazy_and_stepwise_derivations_agree() {
     }
 }
 
+/// D0L productions: a predecessor and its successor.
+type Rules<'a> = &'a [(char, &'a str)];
+
+/// D0L rewriting by its definition: every symbol replaced by its successor at once.
+fn rewritten(axiom: &str, rules: Rules<'_>, n: u32) -> String {
+    let mut word = axiom.to_string();
+    for _ in 0..n {
+        word = word
+            .chars()
+            .map(|c| {
+                rules
+                    .iter()
+                    .find(|r| r.0 == c)
+                    .map_or(c.to_string(), |r| r.1.to_string())
+            })
+            .collect();
+    }
+    word
+}
+
+#[test]
+fn d0l_words_are_bytes_for_ascii_grammars_and_chars_otherwise() {
+    // Successors longer than one block copy (16 bytes, 8 chars), symbols without
+    // productions, and Unicode symbols in the successors only (an ASCII axiom rewritten by
+    // a table of chars) or in the axiom too. The oracle is the definition: every symbol
+    // replaced by its successor, n times.
+    let cases: [(&str, Rules<'_>, bool); 4] = [
+        (
+            "A",
+            &[('A', "AB-CDEFGHIJKLMNOPQRSTUVWXYZ+A"), ('B', "BA")],
+            true,
+        ),
+        ("F-F", &[('F', "F[+F]F\u{3a9}F")], false),
+        (
+            "\u{394}x",
+            &[('\u{394}', "\u{394}x\u{394}"), ('x', "[\u{e9}]")],
+            false,
+        ),
+        ("X", &[('X', "F[+X]F[-X]+X"), ('F', "FF")], true),
+    ];
+    for (axiom, rules, ascii) in cases {
+        let mut text = format!("axiom: {axiom}\n");
+        for (pred, succ) in rules {
+            text.push_str(&format!("{pred} -> {succ}\n"));
+        }
+        let sys = parse(&text);
+        assert!(sys.kind().is_d0l(), "{text}");
+        let mut into = Word::from_symbols("stale \u{2212} contents");
+        // Up to 9 steps: single steps and the tables of several steps at once, in every
+        // mix (n mod k single steps first).
+        let steps: Vec<Word> = sys.derivation().take(10).collect::<Result<_, _>>().unwrap();
+        for n in 0..10 {
+            let expected = rewritten(axiom, rules, n);
+            let word = sys.derive(n).unwrap();
+            assert_eq!(word.to_string(), expected, "{text} n = {n}");
+            assert_eq!(word.len(), expected.chars().count());
+            assert_eq!(word.chars().collect::<String>(), expected);
+            assert_eq!(word.as_ascii().is_some(), ascii, "{text} n = {n}");
+            assert_eq!(steps[n as usize], word, "{text} n = {n}");
+            assert_eq!(streamed(&sys, n).unwrap(), word, "{text} n = {n}");
+            sys.derive_into(n, &mut into, &Limits::default()).unwrap();
+            assert_eq!(into, word, "{text} n = {n}");
+        }
+    }
+}
+
 #[test]
 fn stochastic_derivations_are_reproducible_and_depend_on_the_seed() {
     let sys = parse(STOCHASTIC);
@@ -528,18 +594,46 @@ fn d0l_growth_is_refused_before_allocating() {
             ..
         })
     ));
+    // A symbol takes a byte for an ASCII alphabet and four (a `char`) otherwise, and a
+    // word a block of padding more: 16 bytes, or 8 chars. Word 10 has 1024 symbols, so
+    // alone it takes 1040 bytes as bytes and 4128 as chars.
     let bytes = Limits {
-        max_bytes: 1 << 12,
+        max_bytes: 1039,
         ..Limits::default()
     };
-    assert!(matches!(
-        sys.derive_with(10, &bytes),
-        Err(Error::LimitExceeded {
+    assert_eq!(
+        sys.derive_with(10, &bytes).unwrap_err(),
+        Error::LimitExceeded {
             what: "derived word (bytes)",
-            limit: 4096,
-            ..
-        })
-    ));
+            limit: 1039,
+            requested: 1024 + 16,
+        }
+    );
+    // The derivation buffer holds word 10 and one earlier word, each with its padding:
+    // never more than word 10 and word 9.
+    let two = Limits {
+        max_bytes: 1024 + 512 + 2 * 16,
+        ..Limits::default()
+    };
+    assert_eq!(sys.derive_with(10, &two).unwrap().len(), 1024);
+    let unicode = parse("axiom: F\nF -> FF\nG -> \u{e9}");
+    let bytes = Limits {
+        max_bytes: 4127,
+        ..Limits::default()
+    };
+    assert_eq!(
+        unicode.derive_with(10, &bytes).unwrap_err(),
+        Error::LimitExceeded {
+            what: "derived word (bytes)",
+            limit: 4127,
+            requested: (1024 + 8) * 4,
+        }
+    );
+    let two = Limits {
+        max_bytes: (1024 + 512 + 2 * 8) * 4,
+        ..Limits::default()
+    };
+    assert_eq!(unicode.derive_with(10, &two).unwrap().len(), 1024);
     // The axiom itself counts.
     let none = Limits {
         max_modules: 0,

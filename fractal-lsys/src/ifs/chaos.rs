@@ -50,9 +50,14 @@ impl<A: AffineMap + Default> Chain<A> {
     ) {
         let mut rng = Pcg64Mcg::seed_from_u64(seed);
         let mut p = self.start;
+        // The maps borrowed once and the alias table copied (1.3 KiB a chain of thousands
+        // of points), so the loop holds their addresses and the column count in registers
+        // instead of reading them again after every store the visits make.
+        let maps: &[A; MAX_MAPS] = &self.maps;
+        let table = &self.table.clone();
         let step = |p: A::Point, r: u32| {
-            let i = self.table.pick(r);
-            (self.maps[usize::from(i)].apply(p), i)
+            let i = table.pick(r);
+            (maps[usize::from(i)].apply(p), i)
         };
         for _ in 0..transient / 2 {
             let r = rng.next_u64();
