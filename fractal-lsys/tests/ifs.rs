@@ -996,3 +996,47 @@ fn bad_collage_and_hausdorff_inputs_are_errors() {
         Err(Error::OutOfRange { .. })
     ));
 }
+
+/// Per-map histograms gathered into a `MapDensity` give the same counts and the same image as
+/// the density the chaos game counts by map itself; bad sets of histograms are errors.
+#[test]
+fn map_densities_from_histograms() {
+    use fractal_core::Histogram;
+    use fractal_lsys::MapDensity;
+    let fern = Preset2::Fern.ifs();
+    let v = view(0.25, 5.0, 10.5, 24, 48);
+    let direct = fern
+        .map_density(&ChaosSettings::new(20_000).with_seed(4), &v)
+        .unwrap();
+    let maps: Vec<Histogram> = (0..direct.maps())
+        .map(|m| {
+            let mut h = Histogram::new(v.width(), v.height()).unwrap();
+            for y in 0..v.height() {
+                for x in 0..v.width() {
+                    for _ in 0..direct.count(x, y, m) {
+                        h.increment(x, y);
+                    }
+                }
+            }
+            h
+        })
+        .collect();
+    let gathered = MapDensity::from_histograms(&maps).unwrap();
+    assert_eq!(gathered, direct);
+    let colours = map_colours(maps.len());
+    assert_eq!(
+        gathered.to_rgba(&colours, ToneMap::Log).unwrap(),
+        direct.to_rgba(&colours, ToneMap::Log).unwrap()
+    );
+
+    let message = |r: Result<MapDensity, Error>| r.unwrap_err().to_string();
+    assert!(message(MapDensity::from_histograms(&[] as &[Histogram])).contains("at least one"));
+    let odd = [Histogram::new(4, 4).unwrap(), Histogram::new(4, 5).unwrap()];
+    assert!(message(MapDensity::from_histograms(&odd)).contains("size of the first"));
+    // Five maps of 2²⁶ bins are over the 2²⁸ limit: refused before the density is allocated.
+    let big = Histogram::new(8192, 8192).unwrap();
+    assert!(matches!(
+        MapDensity::from_histograms([&big; 5]),
+        Err(Error::LimitExceeded { .. })
+    ));
+}

@@ -47,6 +47,67 @@ impl MapDensity {
         Ok(Self::empty(view.width(), view.height(), maps as u32))
     }
 
+    /// The density whose map `i` counts are the `i`-th histogram of `maps`: per-map
+    /// histograms counted elsewhere (by fractal-gpu's chaos game, say) gathered so that
+    /// [`MapDensity::to_rgba`] colours them.
+    ///
+    /// ```
+    /// use fractal_core::{Histogram, ToneMap};
+    /// use fractal_lsys::MapDensity;
+    /// let mut red = Histogram::new(2, 1)?;
+    /// red.increment(0, 0);
+    /// let mut blue = Histogram::new(2, 1)?;
+    /// blue.increment(1, 0);
+    /// let density = MapDensity::from_histograms(&[red, blue])?;
+    /// assert_eq!((density.count(0, 0, 0), density.count(1, 0, 1), density.total(1, 0)), (1, 1, 1));
+    /// let image = density.to_rgba(&[[1.0, 0.0, 0.0], [0.0, 0.0, 1.0]], ToneMap::Linear)?;
+    /// assert_eq!(image.pixel(0, 0), Some([255, 0, 0, 255]));
+    /// # Ok::<(), fractal_lsys::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] for no histograms or histograms of different sizes;
+    /// [`Error::LimitExceeded`] for more than [`MAX_MAP_DENSITY_BINS`] bins in all (checked
+    /// before allocating).
+    pub fn from_histograms<'a>(
+        maps: impl IntoIterator<Item = &'a Histogram>,
+    ) -> Result<Self, Error> {
+        let maps: Vec<&Histogram> = maps.into_iter().collect();
+        let Some(first) = maps.first() else {
+            return Err(Error::OutOfRange {
+                name: "histograms",
+                value: 0.0,
+                expected: "at least one, one per map",
+            });
+        };
+        let (width, height) = (first.width(), first.height());
+        if let Some(other) = maps
+            .iter()
+            .find(|h| (h.width(), h.height()) != (width, height))
+        {
+            return Err(Error::OutOfRange {
+                name: "histogram width × height",
+                value: f64::from(other.width()) * f64::from(other.height()),
+                expected: "the size of the first histogram",
+            });
+        }
+        let bins = u64::from(width) * u64::from(height) * maps.len() as u64;
+        if bins > MAX_MAP_DENSITY_BINS {
+            return Err(Error::LimitExceeded {
+                what: "per-map density bins",
+                limit: MAX_MAP_DENSITY_BINS,
+                requested: bins,
+            });
+        }
+        let mut density = Self::empty(width, height, maps.len() as u32);
+        for (m, h) in maps.iter().enumerate() {
+            for (pixel, &c) in h.counts().iter().enumerate() {
+                density.counts[pixel * maps.len() + m] = c;
+            }
+        }
+        Ok(density)
+    }
+
     fn empty(width: u32, height: u32, maps: u32) -> Self {
         Self {
             width,
