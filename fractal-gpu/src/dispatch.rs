@@ -1,6 +1,6 @@
 //! What the kernels' host sides share: compiling entry points, and running a compute
-//! pipeline over row tiles with one uniform (binding 0), read-only inputs and one output that
-//! is read back tile by tile.
+//! pipeline over row tiles with one uniform (binding 0, or another), read-only inputs and one
+//! output that is read back tile by tile.
 
 use bytemuck::Pod;
 
@@ -83,7 +83,23 @@ impl<P: Pod> Tiled<'_, P> {
     /// [`Error::LimitExceeded`] when the host cannot hold the output; [`Error::Gpu`],
     /// [`Error::DeviceLost`] and [`Error::ReadBack`] from the device.
     pub(crate) fn run(
+        self,
+        gpu: &GpuContext,
+        set_rows: impl Fn(&mut P, u32, u32),
+        before: impl FnMut(&wgpu::Queue, u32, u32),
+        groups: impl Fn(u32) -> (u32, u32, u32),
+    ) -> Result<Vec<u8>, Error> {
+        self.run_with_params_at(0, gpu, set_rows, before, groups)
+    }
+
+    /// [`run`](Self::run) with the uniform at `params_binding` instead of 0 (for a module
+    /// whose entry points each read their own uniform).
+    ///
+    /// # Errors
+    /// As [`run`](Self::run).
+    pub(crate) fn run_with_params_at(
         mut self,
+        params_binding: u32,
         gpu: &GpuContext,
         set_rows: impl Fn(&mut P, u32, u32),
         mut before: impl FnMut(&wgpu::Queue, u32, u32),
@@ -118,7 +134,7 @@ impl<P: Pod> Tiled<'_, P> {
         let bind_group = gpu.scoped("bind group creation", || {
             let mut entries = vec![
                 wgpu::BindGroupEntry {
-                    binding: 0,
+                    binding: params_binding,
                     resource: uniform.as_entire_binding(),
                 },
                 wgpu::BindGroupEntry {

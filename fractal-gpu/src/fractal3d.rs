@@ -270,7 +270,10 @@ impl Grid3 {
         out
     }
 
-    fn check(&self) -> Result<(), Error> {
+    /// The checks every grid kernel makes before allocating: a finite origin and spacing,
+    /// at most `limit` points (`what` names them in the error), and coordinates that stay
+    /// finite once rounded to f32.
+    fn check(&self, what: &'static str, limit: u64) -> Result<(), Error> {
         if !self
             .origin
             .iter()
@@ -282,12 +285,25 @@ impl Grid3 {
             )));
         }
         let n = self.len();
-        if n > MAX_GRID_POINTS {
+        if n > limit {
             return Err(Error::LimitExceeded {
-                what: "grid points",
+                what,
                 requested: n,
-                limit: MAX_GRID_POINTS,
+                limit,
             });
+        }
+        if n > 0 {
+            for axis in 0..3 {
+                let ends = [
+                    self.coordinate(axis, 0),
+                    self.coordinate(axis, self.dims[axis] - 1),
+                ];
+                if !ends.iter().all(|c| c.is_finite()) {
+                    return Err(Error::Unsupported(format!(
+                        "a grid whose coordinates are not finite in f32 ({self:?})"
+                    )));
+                }
+            }
         }
         Ok(())
     }
@@ -300,7 +316,110 @@ impl Grid3 {
         }
         out
     }
+
+    /// One `f32` per point of the grid (x fastest) from a grid kernel: `pipeline` reads
+    /// `params` (with the grid's sizes and each tile's slices set) at binding 0 and the
+    /// coordinate table at binding 2, and writes binding 1, one invocation per point, in
+    /// 8 × 8 workgroups over x and y and one per z-slice. The checks of both grid kernels
+    /// (the 3D fractals' and the compiled scenes'): [`check`](Self::check) with `what` and
+    /// `limit`, then the slices planned into tiles of at most `tile_bytes` (at least one
+    /// slice), within the dispatch and storage limits, all before anything is allocated.
+    ///
+    /// # Errors
+    /// Those of the check; [`Error::LimitExceeded`] for a slice wider than a dispatch or
+    /// larger than a storage buffer, or a coordinate table larger than one; [`Error::Gpu`],
+    /// [`Error::DeviceLost`] and [`Error::ReadBack`] from the device.
+    pub(crate) fn evaluate<P: GridParams>(
+        &self,
+        gpu: &GpuContext,
+        pipeline: &wgpu::ComputePipeline,
+        mut params: P,
+        (what, limit): (&'static str, u64),
+        tile_bytes: u64,
+    ) -> Result<Vec<f32>, Error> {
+        self.check(what, limit)?;
+        if self.is_empty() {
+            return Ok(Vec::new());
+        }
+        let limits = gpu.limits();
+        let [nx, ny, nz] = self.dims;
+        let max_groups = limits.max_compute_workgroups_per_dimension;
+        if ny.div_ceil(crate::tile::WORKGROUP) > max_groups {
+            return Err(Error::LimitExceeded {
+                what: "workgroups along a slice's y",
+                requested: u64::from(ny.div_ceil(crate::tile::WORKGROUP)),
+                limit: u64::from(max_groups),
+            });
+        }
+        let slice_bytes = u64::from(nx) * u64::from(ny) * 4;
+        let planned = Tiles::plan(nz, nx, slice_bytes, tile_bytes.max(slice_bytes), limits)?;
+        // The z dimension of a dispatch counts slices, one workgroup each.
+        let tiles = Tiles {
+            rows: nz,
+            per_tile: planned.per_tile.min(max_groups).max(1),
+        };
+        let binding = limits
+            .max_storage_buffer_binding_size
+            .min(limits.max_buffer_size);
+        let table_bytes = (u64::from(nx) + u64::from(ny) + u64::from(nz)) * 4;
+        if table_bytes > binding {
+            return Err(Error::LimitExceeded {
+                what: "bytes of grid coordinates",
+                requested: table_bytes,
+                limit: binding,
+            });
+        }
+        let coords = dispatch::input(
+            gpu,
+            "grid coordinates",
+            bytemuck::cast_slice(&self.coordinates()),
+            wgpu::BufferUsages::STORAGE,
+        )?;
+        params.set_grid(self.dims);
+        let bytes = dispatch::Tiled {
+            pipeline,
+            params,
+            inputs: &[(2, &coords)],
+            output_binding: 1,
+            tiles,
+            row_bytes: slice_bytes,
+        }
+        .run(
+            gpu,
+            P::set_slices,
+            |_, _, _| {},
+            |count| {
+                let (x, y) = Tiles::groups(nx, ny);
+                (x, y, count)
+            },
+        )?;
+        Ok(bytemuck::pod_collect_to_vec(&bytes))
+    }
 }
+
+/// The uniform of a grid kernel ([`Grid3::evaluate`]): the grid's sizes and the slices of
+/// one dispatch.
+pub(crate) trait GridParams: Pod {
+    /// Sets the points along x, y and z.
+    fn set_grid(&mut self, dims: [u32; 3]);
+    /// Sets the first z-slice of a dispatch and the slices in it.
+    fn set_slices(&mut self, start: u32, count: u32);
+}
+
+/// [`GridParams`] for uniforms with the fields `nx`, `ny`, `nz`, `z_start` and `z_count`.
+macro_rules! grid_params {
+    ($($ty:ty),*) => {$(
+        impl GridParams for $ty {
+            fn set_grid(&mut self, [nx, ny, nz]: [u32; 3]) {
+                (self.nx, self.ny, self.nz) = (nx, ny, nz);
+            }
+            fn set_slices(&mut self, start: u32, count: u32) {
+                (self.z_start, self.z_count) = (start, count);
+            }
+        }
+    )*};
+}
+grid_params!(Fractal3dParams, crate::layout::SdfGridParams);
 
 /// The 3D fractal kernel, compiled once for a context.
 ///
@@ -349,65 +468,20 @@ impl Fractal3dKernel {
     /// `DistanceEstimator::<f32>::distance_batch` computes them at [`Grid3::points`].
     ///
     /// # Errors
-    /// [`Error::LimitExceeded`] for more than [`MAX_GRID_POINTS`] points (before allocating)
-    /// or slices wider than a dispatch; [`Error::Unsupported`] for a non-finite grid;
-    /// [`Error::Gpu`], [`Error::DeviceLost`], [`Error::ReadBack`] from the device.
+    /// [`Error::LimitExceeded`] for more than [`MAX_GRID_POINTS`] points, slices wider than a
+    /// dispatch or larger than a storage buffer (all before allocating);
+    /// [`Error::Unsupported`] for a grid whose origin, spacing or coordinates in f32 are not
+    /// finite; [`Error::Gpu`], [`Error::DeviceLost`], [`Error::ReadBack`] from the device.
     pub fn distances<F>(&self, fractal: &F, grid: &Grid3) -> Result<Vec<f32>, Error>
     where
         F: GpuDistanceEstimator + ?Sized,
     {
-        grid.check()?;
-        if grid.is_empty() {
-            return Ok(Vec::new());
-        }
-        let gpu = &self.gpu;
-        let limits = gpu.limits();
-        let [nx, ny, nz] = grid.dims;
-        let max_groups = limits.max_compute_workgroups_per_dimension;
-        if ny.div_ceil(crate::tile::WORKGROUP) > max_groups {
-            return Err(Error::LimitExceeded {
-                what: "workgroups along a slice's y",
-                requested: u64::from(ny.div_ceil(crate::tile::WORKGROUP)),
-                limit: u64::from(max_groups),
-            });
-        }
-        let slice_bytes = u64::from(nx) * u64::from(ny) * 4;
-        let planned = Tiles::plan(nz, nx, slice_bytes, self.tile_bytes, limits)?;
-        // The z dimension of a dispatch counts slices one per workgroup.
-        let tiles = Tiles {
-            rows: nz,
-            per_tile: planned.per_tile.min(max_groups),
-        };
-        let mut params = fractal.fractal3d_params()?;
-        params.nx = nx;
-        params.ny = ny;
-        params.nz = nz;
-        let coords = dispatch::input(
-            gpu,
-            "grid coordinates",
-            bytemuck::cast_slice(&grid.coordinates()),
-            wgpu::BufferUsages::STORAGE,
-        )?;
-        let bytes = dispatch::Tiled {
-            pipeline: &self.pipeline,
-            params,
-            inputs: &[(2, &coords)],
-            output_binding: 1,
-            tiles,
-            row_bytes: slice_bytes,
-        }
-        .run(
-            gpu,
-            |p, start, count| {
-                p.z_start = start;
-                p.z_count = count;
-            },
-            |_, _, _| {},
-            |count| {
-                let (x, y) = Tiles::groups(nx, ny);
-                (x, y, count)
-            },
-        )?;
-        Ok(bytemuck::pod_collect_to_vec(&bytes))
+        grid.evaluate(
+            &self.gpu,
+            &self.pipeline,
+            fractal.fractal3d_params()?,
+            ("grid points", MAX_GRID_POINTS),
+            self.tile_bytes,
+        )
     }
 }

@@ -11,16 +11,31 @@
 //! fractal-sdf's own expressions and inlined too, so they are the CPU's bits. Literals are
 //! Rust's shortest round-trip form of the `f32`, which WGSL front ends (naga's included)
 //! parse back to the same bits.
+//!
+//! Two node kinds call other sources of this crate, included in the generated functions
+//! only when the scene has such a node: fractal-core's 3D fractals
+//! ([`Node::Fractal`]) call the distance estimators of
+//! [`wgsl::FRACTAL3D`](crate::wgsl::FRACTAL3D), whose uniform `fractal` becomes a private
+//! variable that each fractal node sets to its parameters (a constant
+//! `Fractal3dParams`, the bits [`GpuDistanceEstimator::fractal3d_params`] gives the
+//! uniform) before calling `fractal_distance`; noise displacement (`Node::Displace`)
+//! calls the Perlin kernel of [`wgsl::NOISE`](crate::wgsl::NOISE) at each octave's lattice
+//! coordinate `p·fₖ + oₖ`, formed in that source's fixed point from the f64 frequency (two
+//! f32 halves) and the octave offset (exact), and sums the octaves as fractal-noise's FBM
+//! does. Both sources go in without their bindings and entry points.
 
 use std::fmt::Write as _;
 use std::ops::Range;
 
-use fractal_sdf::{Blend, MAX_MESH_SAMPLES, MAX_REPEAT_COUNT, Node, Scene, Shape2};
+use fractal_noise::octave_offset;
+use fractal_sdf::{Blend, Fractal3d, MAX_MESH_SAMPLES, MAX_REPEAT_COUNT, Node, Scene, Shape2};
 use glam::{Vec2, Vec3};
 
-use crate::layout::{SdfGridParams, SdfPointParams};
-use crate::tile::{Tiles, WORKGROUP};
-use crate::{DEFAULT_TILE_BYTES, Error, GpuContext, Grid3, dispatch};
+use crate::layout::{Fractal3dParams, SdfGridParams, SdfPointParams};
+use crate::tile::Tiles;
+use crate::{
+    DEFAULT_TILE_BYTES, Error, GpuContext, GpuDistanceEstimator, GpuField, Grid3, dispatch,
+};
 
 /// The most points one [`SceneKernel::grid`] or [`SceneKernel::points`] call evaluates:
 /// fractal-sdf's [`MAX_MESH_SAMPLES`] (`2²⁶`, 256 MiB of distances), the most samples its
@@ -40,7 +55,9 @@ const POINT_WORKGROUP: u32 = 64;
 /// `fn scene_distance(p: vec3<f32>) -> f32`, and two entry points, `scene_grid` and
 /// `scene_points` (bindings documented on [`SdfGridParams`] and [`SdfPointParams`]). To use
 /// the distance in a pipeline of your own, concatenate [`wgsl::SDF`](crate::wgsl::SDF),
-/// [`functions`](Self::functions) and your entry points.
+/// [`functions`](Self::functions) and your entry points. The functions declare no bindings
+/// (a scene with fractals or noise adds the private variables `fractal` and, in the
+/// library, `sdf_noise_zero`; see [`compile_scene`]), so every binding is yours.
 ///
 /// ```
 /// use fractal_gpu::compile_scene;
@@ -80,8 +97,11 @@ impl SceneShader {
         &self.source
     }
 
-    /// The scene's generated functions alone, ending in `scene_distance`; they call the
-    /// library [`wgsl::SDF`](crate::wgsl::SDF), which must precede them.
+    /// The scene's generated functions, ending in `scene_distance`, preceded by the parts of
+    /// [`wgsl::NOISE`](crate::wgsl::NOISE) and [`wgsl::FRACTAL3D`](crate::wgsl::FRACTAL3D)
+    /// they call when the scene has noise displacement or fractal nodes (their functions
+    /// without bindings or entry points). They call the library
+    /// [`wgsl::SDF`](crate::wgsl::SDF), which must precede them.
     pub fn functions(&self) -> &str {
         &self.source[self.functions.clone()]
     }
@@ -96,12 +116,19 @@ impl SceneShader {
 /// Compiles `scene` to WGSL: one function per node, `scene_distance`, and the grid and
 /// point kernels (see [`SceneShader`]).
 ///
-/// Every node kind of fractal-sdf's [`Node`] compiles, except:
-/// - [`Node::Fractal`] (fractal-core's 3D distance estimators as nodes), and
-/// - noise displacement (`Node::Displace`, behind fractal-sdf's `noise` feature),
+/// Every node kind of fractal-sdf's [`Node`] compiles, [`Node::Fractal`] (every estimator
+/// of [`Fractal3d`]) and noise displacement (`Node::Displace`) included; an error names the
+/// node and its path (`root.1.0`, as [`Node::validate`] names paths).
 ///
-/// which are left for later and answer [`Error::Unsupported`] naming the node and its path
-/// (`root.1.0`, as [`Node::validate`] names paths).
+/// A fractal node sets the private variable `fractal` (fractal3d.wgsl's parameters) to its
+/// constant and calls `fractal_distance`: the distance of
+/// [`Fractal3dKernel`](crate::Fractal3dKernel), with its accuracy (the Mandelbulb's WGSL
+/// transcendentals are looser than the others' arithmetic). A displacement node evaluates
+/// the FBM of 3D Perlin noise at the point's lattice coordinates in noise.wgsl's fixed point,
+/// which match fractal-noise's f64 coordinates while `|p·fₖ| + |oₖ|` stays well inside the
+/// f64 range where a coordinate keeps a fraction; at a non-finite point the CPU's noise is
+/// NaN and this one is not. Its `keep` guard against fused multiply-adds reads
+/// `sdf_noise_zero`, which the entry points of [`SceneShader::source`] set from a uniform.
 ///
 /// A [`Scene`] has passed [`Node::validate`], so the tree is at most
 /// [`MAX_DEPTH`](fractal_sdf::MAX_DEPTH) deep (the depth of the generated call chain) and
@@ -109,16 +136,30 @@ impl SceneShader {
 /// node count and never panics.
 ///
 /// # Errors
-/// [`Error::Unsupported`] for those nodes, and for a node whose parameters make a derived
-/// constant non-finite (WGSL has no literal for it), e.g. the reciprocal of a subnormal
-/// squared length.
+/// [`Error::Unsupported`] for a node whose parameters make a derived constant non-finite
+/// (WGSL has no literal for it), e.g. the reciprocal of a subnormal squared length, or a
+/// fractal whose squared escape radius overflows `f32`.
 pub fn compile_scene(scene: &Scene) -> Result<SceneShader, Error> {
     let mut compiler = Compiler::default();
     let root = compiler.node(scene.root(), "root")?;
-    let mut source = String::with_capacity(crate::wgsl::SDF.len() + compiler.out.len() + 4096);
+    let noise = if compiler.noise {
+        noise_library()?
+    } else {
+        String::new()
+    };
+    let fractal = if compiler.fractal {
+        fractal_library()?
+    } else {
+        String::new()
+    };
+    let mut source = String::with_capacity(
+        crate::wgsl::SDF.len() + noise.len() + fractal.len() + compiler.out.len() + 4096,
+    );
     source.push_str(crate::wgsl::SDF);
     source.push_str("\n// ---- the scene, generated by fractal-gpu's compile_scene ----\n\n");
     let start = source.len();
+    source.push_str(&noise);
+    source.push_str(&fractal);
     source.push_str(&compiler.out);
     let _ = writeln!(
         source,
@@ -184,11 +225,7 @@ fn kind(node: &Node) -> &'static str {
         Node::Twist(_) => "Twist",
         Node::Bend(_) => "Bend",
         Node::Coloured(_) => "Coloured",
-        #[allow(
-            unreachable_patterns,
-            reason = "Node::Displace exists only when fractal-sdf's `noise` feature is on"
-        )]
-        _ => "Displace",
+        Node::Displace(_) => "Displace",
     }
 }
 
@@ -279,12 +316,15 @@ impl Lit<'_> {
     }
 }
 
-/// The state of one compilation: the functions written so far.
+/// The state of one compilation: the functions written so far, and whether they need the
+/// fractal and noise sources.
 #[derive(Default)]
 struct Compiler {
     out: String,
     next: usize,
     nodes: usize,
+    fractal: bool,
+    noise: bool,
 }
 
 impl Compiler {
@@ -495,11 +535,20 @@ impl Compiler {
                     l.f(s.offset())?
                 ))
             }
-            Node::Fractal(_) => {
-                return Err(Error::Unsupported(format!(
-                    "the Fractal node at {path}: fractal-core's 3D distance estimators as \
-                     scene nodes are not compiled to WGSL yet"
-                )));
+            Node::Fractal(n) => {
+                self.fractal = true;
+                let params = match n.estimator() {
+                    Fractal3d::Mandelbulb(f) => f.fractal3d_params(),
+                    Fractal3d::Mandelbox(f) => f.fractal3d_params(),
+                    Fractal3d::QuaternionJulia(f) => f.fractal3d_params(),
+                    Fractal3d::Kifs(f) => f.fractal3d_params(),
+                }?;
+                let _ = writeln!(
+                    self.out,
+                    "const {name}_fractal = {};\n",
+                    fractal_constructor(&params, &l)?
+                );
+                format!("    fractal = {name}_fractal;\n    return fractal_distance(p);\n")
             }
             Node::Union(_) => binary(&child(0, self)?, &child(1, self)?, "min(a, b)"),
             Node::Intersection(_) => binary(&child(0, self)?, &child(1, self)?, "max(a, b)"),
@@ -581,20 +630,7 @@ impl Compiler {
             }
             Node::Mirror(n) => {
                 let c = child(0, self)?;
-                let a = n.axes();
-                let fold = |on: bool, v: &str| {
-                    if on {
-                        format!("abs(p.{v})")
-                    } else {
-                        format!("p.{v}")
-                    }
-                };
-                ret(&format!(
-                    "{c}(vec3<f32>({}, {}, {}))",
-                    fold(a.x, "x"),
-                    fold(a.y, "y"),
-                    fold(a.z, "z")
-                ))
+                ret(&format!("{c}({})", mirrored_point(n.axes())))
             }
             Node::Symmetry(n) => {
                 let c = child(0, self)?;
@@ -664,15 +700,10 @@ impl Compiler {
                 let c = child(0, self)?;
                 ret(&format!("{c}(p)"))
             }
-            #[allow(
-                unreachable_patterns,
-                reason = "Node::Displace exists only when fractal-sdf's `noise` feature is on"
-            )]
-            _ => {
-                return Err(Error::Unsupported(format!(
-                    "the {} node at {path}: noise displacement is not compiled to WGSL yet",
-                    kind(node)
-                )));
+            Node::Displace(n) => {
+                self.noise = true;
+                let c = child(0, self)?;
+                displace(&c, &n.field, &l)?
             }
         };
         let _ = write!(
@@ -752,6 +783,208 @@ impl Compiler {
 }
 
 const AXES: [&str; 3] = ["x", "y", "z"];
+
+/// `Fractal3dParams(…)`: a WGSL constructor of `p`, field by field in declaration order
+/// (the order tests/wgsl.rs checks against the WGSL struct).
+fn fractal_constructor(p: &Fractal3dParams, l: &Lit<'_>) -> Result<String, Error> {
+    let u = |x: u32| format!("{x}u");
+    let v4 = |v: [f32; 4]| -> Result<String, Error> {
+        Ok(format!(
+            "vec4<f32>({}, {}, {}, {})",
+            l.f(v[0])?,
+            l.f(v[1])?,
+            l.f(v[2])?,
+            l.f(v[3])?
+        ))
+    };
+    let array = |vs: &[[f32; 4]]| -> Result<String, Error> {
+        let items = vs.iter().map(|&v| v4(v)).collect::<Result<Vec<_>, _>>()?;
+        Ok(format!(
+            "array<vec4<f32>, {}>({})",
+            vs.len(),
+            items.join(", ")
+        ))
+    };
+    let fields = [
+        u(p.kind),
+        u(p.iterations),
+        u(p.flags),
+        u(p.plane_count),
+        v4(p.c)?,
+        v4(p.shift)?,
+        l.f(p.r2)?,
+        l.f(p.early2)?,
+        l.f(p.rho)?,
+        l.f(p.level)?,
+        l.f(p.ln_degree)?,
+        l.f(p.power)?,
+        l.f(p.power_minus_one)?,
+        l.f(p.slice)?,
+        l.f(p.limit)?,
+        l.f(p.min2)?,
+        l.f(p.fix2)?,
+        l.f(p.k_min)?,
+        l.f(p.safety)?,
+        l.f(p.scale)?,
+        l.f(p.attractor)?,
+        l.f(p.bail2)?,
+        u(p.shape),
+        l.f(p.shape_size)?,
+        u(p._pad0),
+        u(p._pad1),
+        array(&p.rows)?,
+        array(&p.planes)?,
+        array(&p.offsets)?,
+        u(p.nx),
+        u(p.ny),
+        u(p.nz),
+        u(p.z_start),
+        u(p.z_count),
+        u(p._pad2),
+        u(p._pad3),
+        u(p._pad4),
+    ];
+    Ok(format!("Fractal3dParams({})", fields.join(", ")))
+}
+
+/// `x` as noise.wgsl's fixed-point `vec3<u32>` literal (fraction bits 33..64, fraction bits
+/// 1..32, integer part modulo 2³², two's complement), exactly, for `x` a multiple of 2⁻²⁴
+/// below 2⁵³ in magnitude (fractal-noise's octave offsets are multiples of 2⁻²⁴ below 256);
+/// `None` otherwise.
+fn fixed_literal(x: f64) -> Option<String> {
+    let n = x * 16_777_216.0;
+    if n.fract() != 0.0 || n.abs() >= 9_007_199_254_740_992.0 {
+        return None;
+    }
+    let v = (n as i128) << 40;
+    Some(format!(
+        "vec3<u32>({}u, {}u, {}u)",
+        v as u32,
+        (v >> 32) as u32,
+        (v >> 64) as u32
+    ))
+}
+
+/// The body of `Displace::eval` over the child `c`: the child's distance plus
+/// `FbmDisplacement::value`, `amplitude · fbm(p)` of fractal-noise's FBM of 3D Perlin noise
+/// (fractal.rs `linear_raw`: the accumulator starts at −0, each octave adds `wₖ·nₖ` with the
+/// spectrum's f32 weights, the noise at `p·fₖ + oₖ`).
+fn displace(c: &str, field: &fractal_sdf::FbmDisplacement, l: &Lit<'_>) -> Result<String, Error> {
+    let spec = GpuField::<3>::field_spec(field.fbm());
+    let [k0, k1] = spec.uniform.key;
+    let mut body = format!(
+        "    let d = {c}(p);\n    let key = vec2<u32>({k0}u, {k1}u);\n\
+         \x20   var total = bitcast<f32>(0x80000000u);\n"
+    );
+    for k in 0..spec.uniform.octaves as usize {
+        let f = spec.frequency[k];
+        let hi = f as f32;
+        let lo = (f - f64::from(hi)) as f32;
+        let mut offsets = Vec::with_capacity(3);
+        for a in 0..3 {
+            let o = octave_offset(k, a);
+            offsets.push(fixed_literal(o).ok_or_else(|| {
+                Error::Unsupported(format!(
+                    "the {} node at {}: octave offset {o} has no exact fixed-point form",
+                    kind(l.node),
+                    l.path
+                ))
+            })?);
+        }
+        let _ = writeln!(
+            body,
+            "    total += keep({} * sdf_noise_perlin3(key, p, vec2<f32>({}, {}), {}, {}, {}));",
+            l.f(spec.uniform.weight[k / 4][k % 4])?,
+            l.f(hi)?,
+            l.f(lo)?,
+            offsets[0],
+            offsets[1],
+            offsets[2]
+        );
+    }
+    let _ = writeln!(
+        body,
+        "    return d + keep({} * total);",
+        l.f(field.amplitude())?
+    );
+    Ok(body)
+}
+
+/// The glue between a scene and noise.wgsl's kernels: fractal-noise's `octave_point` for one
+/// point, its lattice coordinates `p·f + o` in the noise source's fixed point (`f = f.x +
+/// f.y`, the host's split of the f64 frequency, times the f32 coordinate is exact there;
+/// `o` is the octave offset), and the 3D Perlin kernel at them.
+const NOISE_GLUE: &str = "\
+// compile_scene: the 3D Perlin kernel at p·f + o, as fractal-noise's octave_point forms it.
+fn sdf_noise_perlin3(key: vec2<u32>, p: vec3<f32>, f: vec2<f32>, ox: vec3<u32>, oy: vec3<u32>,
+                     oz: vec3<u32>) -> f32 {
+    var q: array<vec3<u32>, 3>;
+    q[0] = fx_add(fx_product(f, p.x), ox);
+    q[1] = fx_add(fx_product(f, p.y), oy);
+    q[2] = fx_add(fx_product(f, p.z), oz);
+    return perlin(key, 3u, lattice(q));
+}
+
+";
+
+/// A part of another source this compiler needs that is not where it was expected.
+fn missing(what: &str) -> Error {
+    Error::Unsupported(format!(
+        "compile_scene could not find {what}; the crate's WGSL sources disagree"
+    ))
+}
+
+/// noise.wgsl up to its fields (the fixed point, the hash and the kernels), without its
+/// bindings, its `keep` reading `sdf_noise_zero` (sdf.wgsl), then [`NOISE_GLUE`].
+fn noise_library() -> Result<String, Error> {
+    let src = crate::wgsl::NOISE;
+    let end = src
+        .find("// Fields: a kernel")
+        .ok_or_else(|| missing("the fields section of noise.wgsl"))?;
+    let mut out = String::with_capacity(end + NOISE_GLUE.len() + 64);
+    out.push_str("// ---- noise.wgsl, its kernels (included by compile_scene) ----\n");
+    for line in src[..end].lines() {
+        if !line.starts_with("@group(") {
+            out.push_str(&line.replace("params.zero", "sdf_noise_zero"));
+            out.push('\n');
+        }
+    }
+    if out.contains("params.") || !out.contains("sdf_noise_zero") || !out.contains("fn perlin(") {
+        return Err(missing("noise.wgsl's kernels without its bindings"));
+    }
+    out.push_str(NOISE_GLUE);
+    Ok(out)
+}
+
+/// fractal3d.wgsl before its entry point, its uniform `fractal` made a private variable
+/// (each fractal node sets it) and its storage bindings left out.
+fn fractal_library() -> Result<String, Error> {
+    let src = crate::wgsl::FRACTAL3D;
+    let end = src
+        .find("@compute")
+        .ok_or_else(|| missing("the entry point of fractal3d.wgsl"))?;
+    let uniform = "@group(0) @binding(0) var<uniform> fractal: Fractal3dParams;";
+    if !src[..end].contains(uniform) {
+        return Err(missing("the uniform of fractal3d.wgsl"));
+    }
+    let mut out = String::with_capacity(end + 64);
+    out.push_str("// ---- fractal3d.wgsl, its estimators (included by compile_scene) ----\n");
+    for line in src[..end].lines() {
+        if line == uniform {
+            out.push_str("var<private> fractal: Fractal3dParams;\n");
+        } else if !line.starts_with("@group(") {
+            out.push_str(line);
+            out.push('\n');
+        }
+    }
+    if out.contains("coords[") || out.contains("distances[") {
+        return Err(missing(
+            "fractal3d.wgsl's estimators apart from its bindings",
+        ));
+    }
+    out.push('\n');
+    Ok(out)
+}
 
 /// A body that returns `expr`.
 fn ret(expr: &str) -> String {
@@ -875,24 +1108,12 @@ impl SceneKernel {
     /// # Errors
     /// As [`SceneKernel::new`], less the compiler's.
     pub fn from_shader(gpu: &GpuContext, shader: SceneShader) -> Result<Self, Error> {
-        let device = gpu.device();
-        let (grid, points) = gpu.scoped("scene pipeline creation", || {
-            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some("fractal-gpu scene"),
-                source: wgpu::ShaderSource::Wgsl(shader.source().into()),
-            });
-            let pipeline = |entry: &str| {
-                device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-                    label: Some(entry),
-                    layout: None,
-                    module: &module,
-                    entry_point: Some(entry),
-                    compilation_options: Default::default(),
-                    cache: None,
-                })
-            };
-            (pipeline("scene_grid"), pipeline("scene_points"))
-        })?;
+        let [grid, points] = dispatch::compile(
+            gpu,
+            "fractal-gpu scene",
+            shader.source(),
+            ["scene_grid", "scene_points"],
+        )?;
         Ok(Self {
             gpu: gpu.clone(),
             shader,
@@ -929,112 +1150,16 @@ impl SceneKernel {
     /// [`Error::LimitExceeded`] for more than [`MAX_SCENE_SAMPLES`] points, a slice wider
     /// than a dispatch or larger than a storage buffer, or a coordinate table larger than
     /// one (all checked before anything is allocated); [`Error::Unsupported`] for a grid
-    /// whose coordinates are not finite in `f32`; [`Error::Gpu`], [`Error::DeviceLost`] and
-    /// [`Error::ReadBack`] from the device.
+    /// whose origin, spacing or coordinates in `f32` are not finite; [`Error::Gpu`],
+    /// [`Error::DeviceLost`] and [`Error::ReadBack`] from the device.
     pub fn grid(&self, grid: &Grid3) -> Result<Vec<f32>, Error> {
-        if grid.dims.contains(&0) {
-            return Ok(Vec::new());
-        }
-        // The product of three u32 may overflow u64: count it checked.
-        let total = grid
-            .dims
-            .iter()
-            .try_fold(1u64, |n, &d| n.checked_mul(u64::from(d)))
-            .unwrap_or(u64::MAX);
-        if total > MAX_SCENE_SAMPLES {
-            return Err(Error::LimitExceeded {
-                what: "scene grid points",
-                requested: total,
-                limit: MAX_SCENE_SAMPLES,
-            });
-        }
-        let [nx, ny, nz] = grid.dims;
-        for axis in 0..3 {
-            let ends = [
-                grid.coordinate(axis, 0),
-                grid.coordinate(axis, grid.dims[axis] - 1),
-            ];
-            if !ends.iter().all(|c| c.is_finite()) {
-                return Err(Error::Unsupported(format!(
-                    "a grid whose coordinates are not finite in f32 ({grid:?})"
-                )));
-            }
-        }
-        let gpu = &self.gpu;
-        let limits = gpu.limits();
-        let max_groups = limits.max_compute_workgroups_per_dimension;
-        if ny.div_ceil(WORKGROUP) > max_groups {
-            return Err(Error::LimitExceeded {
-                what: "workgroups along a slice's y",
-                requested: u64::from(ny.div_ceil(WORKGROUP)),
-                limit: u64::from(max_groups),
-            });
-        }
-        let slice_bytes = u64::from(nx) * u64::from(ny) * 4;
-        let planned = Tiles::plan(
-            nz,
-            nx,
-            slice_bytes,
-            self.tile_bytes.max(slice_bytes),
-            limits,
-        )?;
-        // The z dimension of a dispatch counts slices, one workgroup each.
-        let tiles = Tiles {
-            rows: nz,
-            per_tile: planned.per_tile.min(max_groups).max(1),
-        };
-        let binding = limits
-            .max_storage_buffer_binding_size
-            .min(limits.max_buffer_size);
-        let table_bytes = (u64::from(nx) + u64::from(ny) + u64::from(nz)) * 4;
-        if table_bytes > binding {
-            return Err(Error::LimitExceeded {
-                what: "bytes of grid coordinates",
-                requested: table_bytes,
-                limit: binding,
-            });
-        }
-        let mut out: Vec<f32> = Vec::new();
-        out.try_reserve_exact(usize::try_from(total).unwrap_or(usize::MAX))
-            .map_err(|_| Error::LimitExceeded {
-                what: "bytes of distances",
-                requested: total * 4,
-                limit: isize::MAX as u64,
-            })?;
-        let mut coords = Vec::new();
-        for axis in 0..3 {
-            coords.extend((0..grid.dims[axis]).map(|i| grid.coordinate(axis, i)));
-        }
-        let coords = dispatch::input(
-            gpu,
-            "scene grid coordinates",
-            bytemuck::cast_slice(&coords),
-            wgpu::BufferUsages::STORAGE,
-        )?;
-        let mut params = SdfGridParams::zeroed();
-        (params.nx, params.ny, params.nz) = (nx, ny, nz);
-        let bytes = dispatch::Tiled {
-            pipeline: &self.grid,
-            params,
-            inputs: &[(2, &coords)],
-            output_binding: 1,
-            tiles,
-            row_bytes: slice_bytes,
-        }
-        .run(
-            gpu,
-            |p, start, count| {
-                p.z_start = start;
-                p.z_count = count;
-            },
-            |_, _, _| {},
-            |count| {
-                let (x, y) = Tiles::groups(nx, ny);
-                (x, y, count)
-            },
-        )?;
-        out.extend(bytemuck::pod_collect_to_vec::<u8, f32>(&bytes));
-        Ok(out)
+        grid.evaluate(
+            &self.gpu,
+            &self.grid,
+            SdfGridParams::zeroed(),
+            ("scene grid points", MAX_SCENE_SAMPLES),
+            self.tile_bytes,
+        )
     }
 
     /// The scene's distance at each of `points`, in order: the CPU's `scene.distance(p)` up
@@ -1069,100 +1194,46 @@ impl SceneKernel {
                 u64::from(limits.max_compute_workgroups_per_dimension) * u64::from(POINT_WORKGROUP),
             )
             .max(1);
-        let per_tile = usize::try_from(per_tile).unwrap_or(usize::MAX);
-        let mut out: Vec<f32> = Vec::new();
-        out.try_reserve_exact(points.len())
-            .map_err(|_| Error::LimitExceeded {
-                what: "bytes of distances",
-                requested: total * 4,
-                limit: isize::MAX as u64,
-            })?;
-        let device = gpu.device();
-        let tile_points = per_tile as u64;
-        let (uniform, input, output, staging) = gpu.scoped("buffer creation", || {
-            let uniform = device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some("scene point params"),
-                size: size_of::<SdfPointParams>() as u64,
-                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            });
-            let input = device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some("scene points"),
-                size: tile_points * 12,
-                usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            });
-            let (output, staging) = output_buffers(device, tile_points * 4);
-            (uniform, input, output, staging)
-        })?;
-        let bind_group = gpu.scoped("bind group creation", || {
-            device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("scene point bindings"),
-                layout: &self.points.get_bind_group_layout(0),
-                entries: &[
-                    wgpu::BindGroupEntry {
-                        binding: 1,
-                        resource: output.as_entire_binding(),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 3,
-                        resource: uniform.as_entire_binding(),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 4,
-                        resource: input.as_entire_binding(),
-                    },
-                ],
-            })
-        })?;
-        let mut flat: Vec<f32> = Vec::with_capacity(per_tile * 3);
-        for chunk in points.chunks(per_tile) {
-            flat.clear();
-            flat.extend(chunk.iter().flat_map(Vec3::to_array));
-            let count = chunk.len() as u32;
-            let params = SdfPointParams {
-                count,
-                ..SdfPointParams::zeroed()
-            };
-            let bytes = u64::from(count) * 4;
-            gpu.scoped("dispatch", || {
-                gpu.queue()
-                    .write_buffer(&uniform, 0, bytemuck::bytes_of(&params));
-                gpu.queue()
-                    .write_buffer(&input, 0, bytemuck::cast_slice(&flat));
-                let mut encoder = device.create_command_encoder(&Default::default());
-                {
-                    let mut pass = encoder.begin_compute_pass(&Default::default());
-                    pass.set_pipeline(&self.points);
-                    pass.set_bind_group(0, &bind_group, &[]);
-                    pass.dispatch_workgroups(count.div_ceil(POINT_WORKGROUP), 1, 1);
-                }
-                encoder.copy_buffer_to_buffer(&output, 0, &staging, 0, bytes);
-                gpu.queue().submit([encoder.finish()]);
-            })?;
-            out.extend(bytemuck::pod_collect_to_vec::<u8, f32>(
-                &gpu.read(&staging, bytes)?,
-            ));
+        // At most MAX_SCENE_SAMPLES (2²⁶) points, so the counts fit a u32.
+        let tiles = Tiles {
+            rows: total as u32,
+            per_tile: per_tile as u32,
+        };
+        let flat = |start: u32, count: u32| -> Vec<f32> {
+            let (start, count) = (start as usize, count as usize);
+            points[start..start + count]
+                .iter()
+                .flat_map(Vec3::to_array)
+                .collect()
+        };
+        // The input holds one tile; each tile's points are written before its dispatch.
+        let input = dispatch::input(
+            gpu,
+            "scene points",
+            bytemuck::cast_slice(&flat(0, tiles.per_tile)),
+            wgpu::BufferUsages::STORAGE,
+        )?;
+        let bytes = dispatch::Tiled {
+            pipeline: &self.points,
+            params: SdfPointParams::zeroed(),
+            inputs: &[(4, &input)],
+            output_binding: 1,
+            tiles,
+            row_bytes: 4,
         }
-        Ok(out)
+        .run_with_params_at(
+            3,
+            gpu,
+            |p, _, count| p.count = count,
+            |queue, start, count| {
+                if start > 0 {
+                    queue.write_buffer(&input, 0, bytemuck::cast_slice(&flat(start, count)));
+                }
+            },
+            |count| (count.div_ceil(POINT_WORKGROUP), 1, 1),
+        )?;
+        Ok(bytemuck::pod_collect_to_vec(&bytes))
     }
-}
-
-/// The output buffer of a dispatch and its read-back twin, `bytes` each.
-fn output_buffers(device: &wgpu::Device, bytes: u64) -> (wgpu::Buffer, wgpu::Buffer) {
-    let output = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("scene distances"),
-        size: bytes,
-        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
-        mapped_at_creation: false,
-    });
-    let staging = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("scene read-back"),
-        size: bytes,
-        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    });
-    (output, staging)
 }
 
 impl SdfGridParams {
@@ -1177,6 +1248,24 @@ impl SdfPointParams {
     pub fn zeroed() -> Self {
         bytemuck::Zeroable::zeroed()
     }
+}
+
+/// The point `p` with the coordinates of the `axes` set replaced by their absolute values:
+/// fractal-sdf's `Mirror`, as a WGSL expression.
+pub(crate) fn mirrored_point(axes: glam::BVec3) -> String {
+    let fold = |on: bool, v: &str| {
+        if on {
+            format!("abs(p.{v})")
+        } else {
+            format!("p.{v}")
+        }
+    };
+    format!(
+        "vec3<f32>({}, {}, {})",
+        fold(axes.x, "x"),
+        fold(axes.y, "y"),
+        fold(axes.z, "z")
+    )
 }
 
 #[cfg(test)]
@@ -1299,6 +1388,38 @@ mod tests {
             Err(Error::Unsupported(m)) => assert!(m.contains("Capsule node at root"), "{m}"),
             other => panic!("expected Unsupported, got {other:?}"),
         }
+    }
+
+    #[test]
+    fn fixed_literals_are_exact_or_refused() {
+        let lit = |x| fixed_literal(x).expect("representable");
+        assert_eq!(lit(0.0), "vec3<u32>(0u, 0u, 0u)");
+        assert_eq!(lit(-0.0), "vec3<u32>(0u, 0u, 0u)");
+        assert_eq!(lit(1.5), "vec3<u32>(0u, 2147483648u, 1u)");
+        // −0.5 in two's complement: the integer word all ones, the fraction ½.
+        assert_eq!(lit(-0.5), "vec3<u32>(0u, 2147483648u, 4294967295u)");
+        // 2⁻²⁴ is bit 40 of the 96-bit word.
+        assert_eq!(lit(1.0 / 16_777_216.0), "vec3<u32>(0u, 256u, 0u)");
+        assert!(fixed_literal(0.1).is_none());
+        assert!(fixed_literal(f64::NAN).is_none());
+        assert!(fixed_literal(f64::INFINITY).is_none());
+        for k in 0..fractal_noise::MAX_OCTAVES as usize {
+            for a in 0..3 {
+                assert!(fixed_literal(octave_offset(k, a)).is_some(), "{k} {a}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_included_sources_lose_only_their_bindings_and_entry_points() {
+        let noise = noise_library().expect("noise.wgsl as expected");
+        assert!(!noise.contains("@group(") && !noise.contains("@compute"));
+        assert!(noise.contains("fn keep(") && noise.contains("sdf_noise_zero"));
+        assert!(noise.contains("fn sdf_noise_perlin3("));
+        let fractal = fractal_library().expect("fractal3d.wgsl as expected");
+        assert!(!fractal.contains("@group(") && !fractal.contains("@compute"));
+        assert!(fractal.contains("var<private> fractal: Fractal3dParams;"));
+        assert!(fractal.contains("fn fractal_distance("));
     }
 
     #[test]

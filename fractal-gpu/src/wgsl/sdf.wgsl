@@ -22,6 +22,13 @@
 // compiled by fractal-gpu (`compile_scene`) appends one function per node and
 // `fn scene_distance(p: vec3<f32>) -> f32`.
 
+// The zero that noise.wgsl's `keep` reads in a compiled scene that displaces by noise
+// (compile_scene includes noise.wgsl's kernels with `params.zero` read from here). Entry
+// points set it from a uniform that always holds 0 (sdf_entry.wgsl does), so that drivers
+// cannot fuse the noise's products into its sums; left unset it is 0 all the same, and only
+// that guard is lost.
+var<private> sdf_noise_zero: u32;
+
 // fractal-sdf's f32 constants, as literals (a unit test of fractal-gpu checks their bits).
 // `HALF_SQRT_3` (primitive/polyhedra.rs).
 const SDF_HALF_SQRT_3: f32 = 0.8660254f;

@@ -17,6 +17,7 @@ struct SdfGridParams {
     // The first z-slice of this dispatch and the slices in it.
     z_start: u32,
     z_count: u32,
+    // Always 0: read into `sdf_noise_zero` (sdf.wgsl).
     _pad0: u32,
     _pad1: u32,
     _pad2: u32,
@@ -26,6 +27,7 @@ struct SdfGridParams {
 struct SdfPointParams {
     // The points in this dispatch.
     count: u32,
+    // Always 0: read into `sdf_noise_zero` (sdf.wgsl).
     _pad0: u32,
     _pad1: u32,
     _pad2: u32,
@@ -39,6 +41,7 @@ struct SdfPointParams {
 
 @compute @workgroup_size(8, 8, 1)
 fn scene_grid(@builtin(global_invocation_id) id: vec3<u32>) {
+    sdf_noise_zero = sdf_grid._pad0;
     let nx = sdf_grid.nx;
     let ny = sdf_grid.ny;
     if id.x >= nx || id.y >= ny || id.z >= sdf_grid.z_count {
@@ -55,6 +58,7 @@ fn scene_grid(@builtin(global_invocation_id) id: vec3<u32>) {
 
 @compute @workgroup_size(64, 1, 1)
 fn scene_points(@builtin(global_invocation_id) id: vec3<u32>) {
+    sdf_noise_zero = sdf_point_params._pad0;
     if id.x >= sdf_point_params.count {
         return;
     }

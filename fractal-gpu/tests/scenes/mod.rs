@@ -1,16 +1,20 @@
 //! Fixed scenes of fractal-sdf's runtime graph, together covering every node kind the
 //! compiler supports (each blend of each smooth operator, each 2D shape under extrusion and
-//! revolution, repetition on one and on all axes), shared by tests/wgsl.rs (naga validation)
-//! and tests/sdf.rs (GPU parity per kind).
+//! revolution, repetition on one and on all axes, each 3D fractal of fractal-core, noise
+//! displacement), shared by tests/wgsl.rs (naga validation) and tests/sdf.rs (GPU parity per
+//! kind). The scenes whose names start with `mandelbulb` hold a Mandelbulb, whose parity
+//! bound is its own (tests/sdf.rs).
 #![allow(dead_code, reason = "each test file uses a part")]
 
 use core::f32::consts::{FRAC_PI_3, FRAC_PI_4};
 
+use fractal_core::{JuliaPower, Kifs, Mandelbox, Mandelbulb, Quaternion64, QuaternionJulia};
+use fractal_noise::Octaves;
 use fractal_sdf::{
-    Blend, IntoNode, Node, Scene, Sdf2Ext, SdfExt, SmoothUnionN, box_frame, capped_cone,
-    capped_cylinder, capped_torus, capsule, circle, cone, cuboid, cylinder, ellipsoid, hex_prism,
-    link, octahedron, plane, polygon, quad, rectangle, round_cone, rounded_box, rounded_cylinder,
-    segment2, sphere, torus, tri_prism, triangle,
+    Blend, FbmDisplacement, Fractal, IntoNode, Node, Scene, Sdf2Ext, SdfExt, SmoothUnionN,
+    box_frame, capped_cone, capped_cylinder, capped_torus, capsule, circle, cone, cuboid, cylinder,
+    ellipsoid, hex_prism, link, octahedron, plane, polygon, quad, rectangle, round_cone,
+    rounded_box, rounded_cylinder, segment2, sphere, torus, tri_prism, triangle,
 };
 use glam::{BVec3, Quat, Vec2, Vec3};
 
@@ -255,7 +259,111 @@ pub(crate) fn operators() -> Vec<(String, Node)> {
     out
 }
 
-/// Every fixed scene: the primitives, the operators, and one deep mixed tree.
+/// One scene per 3D fractal of fractal-core (each KIFS with and without a rotation, each
+/// Julia power), alone and inside CSG; the Mandelbulbs last.
+pub(crate) fn fractals() -> Vec<(String, Node)> {
+    let julia = QuaternionJulia::new(Quaternion64::new(-0.2, 0.6, 0.2, 0.0))
+        .expect("a valid Julia set")
+        .with_iterations(10)
+        .expect("valid iterations");
+    let cube_julia = QuaternionJulia::new(Quaternion64::new(-0.5, 0.3, 0.1, 0.2))
+        .expect("a valid Julia set")
+        .with_power(JuliaPower::Cube)
+        .with_slice(0.1)
+        .expect("a valid slice");
+    let mandelbox = Mandelbox::new(-2.0, 1.0, 0.5, 1.0)
+        .expect("a valid Mandelbox")
+        .with_iterations(10)
+        .expect("valid iterations");
+    let rotated = Kifs::menger_sponge()
+        .with_rotation(glam::DQuat::from_axis_angle(
+            glam::DVec3::new(0.3, 0.5, 0.8).normalize(),
+            0.4,
+        ))
+        .expect("a valid rotation");
+    let node = |f: fractal_sdf::Fractal3d| Fractal::new(f).into_node();
+    vec![
+        ("quaternion Julia (square)".into(), node(julia.into())),
+        ("quaternion Julia (cube)".into(), node(cube_julia.into())),
+        (
+            "Mandelbox (scale 2)".into(),
+            node(
+                Mandelbox::new(2.0, 1.0, 0.5, 1.0)
+                    .expect("a valid Mandelbox")
+                    .into(),
+            ),
+        ),
+        ("Mandelbox (scale −2)".into(), node(mandelbox.into())),
+        ("Menger sponge".into(), node(Kifs::menger_sponge().into())),
+        ("Menger sponge (rotated)".into(), node(rotated.into())),
+        (
+            "Sierpinski tetrahedron".into(),
+            node(Kifs::sierpinski_tetrahedron().into()),
+        ),
+        (
+            "fractals in a tree".into(),
+            node(Kifs::menger_sponge().into())
+                .scale(0.9)
+                .intersect(sphere(1.2))
+                .smooth_union(node(julia.into()).translate(Vec3::new(0.6, 0.3, 0.0)), 0.1)
+                .into_node(),
+        ),
+        ("mandelbulb".into(), node(Mandelbulb::default().into())),
+        (
+            "mandelbulb (power 3, strict) in a tree".into(),
+            node(
+                Mandelbulb::new(3.0)
+                    .expect("a valid power")
+                    .with_strict_derivative(true)
+                    .into(),
+            )
+            .translate(Vec3::new(0.2, -0.1, 0.0))
+            .union(sphere(0.3).translate(Vec3::new(1.2, 0.0, 0.0)))
+            .into_node(),
+        ),
+    ]
+}
+
+/// Noise displacement: FBM of one and of several octaves, a custom spectrum, a negative
+/// amplitude, and displacement inside a tree.
+pub(crate) fn displacements() -> Vec<(String, Node)> {
+    let custom = FbmDisplacement::new(
+        7,
+        Octaves::with_all(5, 1.7, 2.3, 0.45).expect("valid octaves"),
+        0.12,
+    )
+    .expect("a valid displacement");
+    vec![
+        (
+            "displace (one octave)".into(),
+            sphere(0.9).displace_fbm(3, 1, 2.0, 0.1).into_node(),
+        ),
+        (
+            "displace (six octaves)".into(),
+            cuboid(Vec3::new(0.7, 0.5, 0.6))
+                .displace_fbm(11, 6, 1.5, 0.2)
+                .into_node(),
+        ),
+        (
+            "displace (custom spectrum)".into(),
+            torus(0.8, 0.3).displace(custom).into_node(),
+        ),
+        (
+            "displace (negative amplitude)".into(),
+            sphere(0.8).displace_fbm(5, 3, 3.0, -0.15).into_node(),
+        ),
+        (
+            "displace in a tree".into(),
+            a().displace_fbm(1, 4, 2.5, 0.05)
+                .smooth_subtract(b().displace_fbm(2, 2, 1.0, 0.1), 0.1)
+                .twist(0.5)
+                .into_node(),
+        ),
+    ]
+}
+
+/// Every fixed scene: the primitives, the operators, the fractals, the displacements, and
+/// one deep mixed tree.
 pub(crate) fn every_kind() -> Vec<(String, Scene)> {
     let deep = cone(FRAC_PI_4, 1.0)
         .union(capped_torus(1.0, 0.6, 0.1).twist(0.7))
@@ -267,6 +375,8 @@ pub(crate) fn every_kind() -> Vec<(String, Scene)> {
         .into_iter()
         .map(|(n, node)| (n.to_owned(), node))
         .chain(operators())
+        .chain(fractals())
+        .chain(displacements())
         .chain([("deep mixed tree".to_owned(), deep)])
         .map(|(name, node)| {
             let scene = Scene::new(node).unwrap_or_else(|e| panic!("{name}: {e}"));
