@@ -19,13 +19,13 @@ use proptest::prelude::*;
 const TOLERANCE: f32 = 1e-5;
 
 /// The Mandelbulb's bound away from the estimate's level boundaries, relative to the
-/// distance where it exceeds 1: its triplex power goes through `acos`, `atan2`, `pow`, `sin`
-/// and `cos`, which WGSL specifies only to 4096 ulp or 2⁻¹¹ absolute (for `sin` and `cos` of
-/// the angles `nθ`, up to about 30 radians here), and the strict derivative divides by
-/// `sin θ`, so one step can carry the specification's 2⁻¹¹ into the estimate: the bound is
-/// twice that. Measured on lavapipe: up to 4.9·10⁻⁴. The other estimators stay within
-/// [`TOLERANCE`].
-const MANDELBULB_TOLERANCE: f32 = 1.0 / 1024.0;
+/// distance where it exceeds 1: the issue's [`TOLERANCE`]. Its triplex power goes through
+/// `acos`, `atan2`, `pow`, `sin`, `cos` and `ln`, which the kernel computes with its own f32
+/// functions (fractal3d.wgsl's "Mandelbulb math" block, within 2 ulp of libm's, see
+/// `tests/mandelbulb_math.rs`) rather than WGSL's built-ins, specified only to 4096 ulp or 2⁻¹¹
+/// absolute (with the built-ins lavapipe reached 5.8·10⁻⁴ here). Measured on lavapipe with
+/// its own functions: up to 2.4·10⁻⁷ here, 5.3·10⁻⁶ over 936 000 points of 60 bulbs.
+const MANDELBULB_TOLERANCE: f32 = TOLERANCE;
 
 fn kernel() -> Option<&'static Fractal3dKernel> {
     static KERNEL: OnceLock<Option<Fractal3dKernel>> = OnceLock::new();
@@ -63,19 +63,6 @@ fn difference<F: GpuDistanceEstimator>(f: &F, grid: &Grid3) -> Option<(f32, f64)
         beyond += usize::from(d > TOLERANCE);
     }
     Some((worst, beyond as f64 / gpu.len() as f64))
-}
-
-/// Whether points within 10⁻⁴ of `p` (relative, along each axis) leave the orbit's escape at
-/// different steps: there the estimate is discontinuous, and any rounding decides it.
-fn on_a_level_boundary<F: DistanceEstimator<f32>>(f: &F, p: [f32; 3]) -> bool {
-    let k = f.estimate(p).iterations;
-    (0..3).any(|axis| {
-        [-1e-4f32, 1e-4].iter().any(|&e| {
-            let mut q = p;
-            q[axis] += e * q[axis].abs().max(1e-3);
-            f.estimate(q).iterations != k
-        })
-    })
 }
 
 fn record(kind: usize, name: &str, worst: f32) {
@@ -154,12 +141,66 @@ proptest! {
                 worst = worst.max(d);
                 continue;
             }
-            // The estimate jumps where an orbit crosses the escape radius at another step;
-            // GPU rounding moves points across such a level by about 10⁻⁵ of their size.
-            prop_assert!(on_a_level_boundary(&m, p), "{m:?} at {p:?}: CPU {c}, GPU {g}");
+            // The estimate jumps where an orbit crosses the escape radius at another step,
+            // and a last-ulp difference anywhere in the orbit can move a point that lies
+            // within rounding of such a level across it: only such points are exempt
+            // (none of the measured runs needed it since the kernel's own math functions).
+            prop_assert!(common::on_a_level_boundary(&m, p), "{m:?} at {p:?}: CPU {c}, GPU {g}");
         }
         record(3, "Mandelbulb (away from level boundaries)", worst);
     }
+}
+
+/// Mandelbulbs of five powers, three iteration counts and both derivatives over two fixed
+/// grids (one across the whole bulb, one finer near its surface): the deterministic
+/// counterpart of `mandelbulbs_match_the_cpu`, 936 000 points. With WGSL's built-in `acos`,
+/// `atan2`, `pow`, `sin`, `cos` and `log` lavapipe reached 4.3·10⁻³ here (14% of the points
+/// beyond 10⁻⁵); with the kernel's own functions 5.3·10⁻⁶, and no point needed the
+/// level-boundary exemption.
+#[test]
+fn mandelbulbs_match_the_cpu_over_fixed_grids() {
+    let Some(kernel) = kernel() else { return };
+    let (mut worst, mut boundary, mut points) = (0.0f32, 0usize, 0usize);
+    for power in [2.0, 3.5, 5.25, 8.0, 9.7] {
+        for iterations in [3u32, 7, 11] {
+            for strict in [false, true] {
+                let m = Mandelbulb::new(power)
+                    .and_then(|m| m.with_iterations(iterations))
+                    .expect("valid parameters")
+                    .with_strict_derivative(strict);
+                for (origin, s) in [([-1.3, -1.2, -1.25], 0.1), ([-0.4, -0.35, -0.3], 0.03)] {
+                    let grid = Grid3 {
+                        origin,
+                        spacing: [s * 1.01, s * 0.99, s],
+                        dims: [26, 25, 24],
+                    };
+                    let gpu = kernel.distances(&m, &grid).expect("the GPU evaluates");
+                    for (p, g) in grid.points().into_iter().zip(gpu) {
+                        points += 1;
+                        let c = DistanceEstimator::<f32>::distance(&m, p);
+                        let d = (c - g).abs() / c.abs().max(1.0);
+                        if d <= MANDELBULB_TOLERANCE {
+                            worst = worst.max(d);
+                            continue;
+                        }
+                        assert!(
+                            common::on_a_level_boundary(&m, p),
+                            "{m:?} at {p:?}: CPU {c}, GPU {g}"
+                        );
+                        boundary += 1;
+                    }
+                }
+            }
+        }
+    }
+    eprintln!(
+        "Mandelbulb, fixed grids: {points} points, max |Δ| / max(1, |d|) = {worst:.3e}; \
+         {boundary} points on a level boundary beyond the bound"
+    );
+    assert!(
+        boundary * 1000 <= points,
+        "{boundary} of {points} points exempt"
+    );
 }
 
 #[test]
@@ -172,10 +213,19 @@ fn tiles_do_not_change_the_distances() {
         .expect("compiles")
         .with_tile_bytes(17 * 17 * 4 * 3);
     let m = Mandelbulb::default();
+    // A cap below one slice still dispatches one slice per tile.
+    let slices = Fractal3dKernel::new(kernel_context(kernel))
+        .expect("compiles")
+        .with_tile_bytes(1);
     let whole = kernel.distances(&m, &grid).expect("evaluates");
     let tiled = small.distances(&m, &grid).expect("evaluates in 6 tiles");
+    let sliced = slices.distances(&m, &grid).expect("evaluates in 17 tiles");
     let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
     assert!(bits(&whole) == bits(&tiled), "tiled distances differ");
+    assert!(
+        bits(&whole) == bits(&sliced),
+        "distances slice by slice differ"
+    );
 }
 
 fn kernel_context(_: &Fractal3dKernel) -> &'static fractal_gpu::GpuContext {
@@ -204,6 +254,16 @@ fn bad_grids_are_errors_before_anything_is_allocated() {
     };
     assert!(matches!(
         kernel.distances(&m, &nan),
+        Err(Error::Unsupported(_))
+    ));
+    // A finite spacing whose coordinates overflow f32.
+    let overflow = Grid3 {
+        origin: [0.0; 3],
+        spacing: [1e300, 1.0, 1.0],
+        dims: [2, 2, 2],
+    };
+    assert!(matches!(
+        kernel.distances(&m, &overflow),
         Err(Error::Unsupported(_))
     ));
     let empty = Grid3 {

@@ -1,9 +1,13 @@
 //! Compiled scenes against fractal-sdf's f32 path: every node kind on a fixed grid, random
-//! scene trees of depth up to 4 over every primitive and operator on random grids
-//! (proptest), point lists, tiling, and bad input.
+//! scene trees of depth up to 4 over every primitive, fractal and operator (noise
+//! displacement included) on random grids (proptest), naga validation of random trees,
+//! point lists, tiling, and bad input.
 //!
-//! Distances must agree within [`TOLERANCE`] (absolute). The tests print the largest
-//! difference they measured, per node kind and per run (`cargo test -- --nocapture`).
+//! Distances must agree within [`TOLERANCE`] (absolute), except in scenes holding a
+//! Mandelbulb, which are held to [`MANDELBULB_TOLERANCE`] the way tests/fractal3d.rs holds
+//! the kernel (relative beyond 1, away from the estimate's level boundaries); the random
+//! trees leave the Mandelbulb out for that reason. The tests print the largest difference
+//! they measured, per node kind and per run (`cargo test -- --nocapture`).
 //!
 //! Without an adapter the GPU tests say they were skipped and pass, unless
 //! `FRACTAL_GPU_REQUIRE=1` is set (CI sets it, with lavapipe installed).
@@ -14,12 +18,13 @@ mod scenes;
 use core::f32::consts::PI;
 use std::sync::Mutex;
 
+use fractal_core::{JuliaPower, Kifs, Mandelbox, Mandelbulb, QuaternionJulia};
 use fractal_gpu::{Error, Grid3, MAX_SCENE_SAMPLES, SceneKernel, compile_scene};
 use fractal_sdf::{
-    Blend, Fractal, IntoNode, Node, Scene, Sdf, Sdf2Ext, SdfExt, Shape2, SmoothUnionN, box_frame,
-    capped_cone, capped_cylinder, capped_torus, capsule, circle, cone, cuboid, cylinder, ellipsoid,
-    hex_prism, link, octahedron, plane, polygon, quad, rectangle, round_cone, rounded_box,
-    rounded_cylinder, segment2, sphere, torus, tri_prism, triangle,
+    Blend, Fractal, Fractal3d, IntoNode, Node, Scene, Sdf, Sdf2Ext, SdfExt, Shape2, SmoothUnionN,
+    box_frame, capped_cone, capped_cylinder, capped_torus, capsule, circle, cone, cuboid, cylinder,
+    ellipsoid, hex_prism, link, octahedron, plane, polygon, quad, rectangle, round_cone,
+    rounded_box, rounded_cylinder, segment2, sphere, torus, tri_prism, triangle,
 };
 use glam::{BVec3, Quat, Vec2, Vec3};
 use proptest::prelude::*;
@@ -27,6 +32,13 @@ use proptest::test_runner::{Config, FileFailurePersistence, TestCaseError, TestR
 
 /// The largest absolute difference allowed between a GPU distance and the CPU's.
 const TOLERANCE: f64 = 1e-5;
+
+/// tests/fractal3d.rs's bound for the Mandelbulb (its `MANDELBULB_TOLERANCE`): the issue's
+/// 10⁻⁵, but relative to the distance beyond 1 and away from the estimate's level boundaries
+/// (where the estimate jumps and any last-ulp difference decides the side). The kernel's own
+/// f32 `acos`, `atan2`, `pow`, `sin`, `cos` and `ln` keep it there (measured on lavapipe:
+/// 3.0·10⁻⁷; 5.7·10⁻⁴ with WGSL's built-ins, specified only to 4096 ulp or 2⁻¹¹ absolute).
+const MANDELBULB_TOLERANCE: f64 = 1e-5;
 
 /// The largest difference seen by any test of this binary, and where.
 static OVERALL: Mutex<(f64, String)> = Mutex::new((0.0, String::new()));
@@ -92,6 +104,10 @@ fn every_node_kind_matches_the_cpu() {
     let mut rows = Vec::new();
     let mut failures = Vec::new();
     for (name, scene) in scenes::every_kind() {
+        if name.starts_with("mandelbulb") {
+            // Held to its own bound by mandelbulb_scenes_match_the_cpu_within_its_bound.
+            continue;
+        }
         let Some((d, i, g, c)) = parity(&scene, &grid) else {
             return;
         };
@@ -217,10 +233,69 @@ fn primitive() -> impl Strategy<Value = Node> {
     ]
 }
 
+/// fractal-core's 3D fractals as leaves (all but the Mandelbulb, see the crate docs above),
+/// with random parameters and iteration counts kept small.
+fn fractal() -> impl Strategy<Value = Node> {
+    prop_oneof![
+        (
+            prop::array::uniform4(-0.8..0.8f64),
+            any::<bool>(),
+            -0.3..0.3f64,
+            2u32..10
+        )
+            .prop_map(|(c, cube, slice, iterations)| {
+                let power = if cube {
+                    JuliaPower::Cube
+                } else {
+                    JuliaPower::Square
+                };
+                let j =
+                    QuaternionJulia::new(fractal_core::Quaternion64::new(c[0], c[1], c[2], c[3]))
+                        .expect("a finite c")
+                        .with_power(power)
+                        .with_slice(slice)
+                        .expect("a finite slice")
+                        .with_iterations(iterations)
+                        .expect("iterations ≥ 1");
+                Fractal::new(j).into_node()
+            }),
+        (prop_oneof![-3.0..-1.5f64, 1.5..3.0f64], 2u32..10).prop_map(|(scale, iterations)| {
+            let m = Mandelbox::new(scale, 1.0, 0.5, 1.0)
+                .expect("a valid scale")
+                .with_iterations(iterations)
+                .expect("iterations ≥ 1");
+            Fractal::new(m).into_node()
+        }),
+        (any::<bool>(), 1u32..6, rotation()).prop_map(|(menger, iterations, q)| {
+            let base = if menger {
+                Kifs::menger_sponge()
+            } else {
+                Kifs::sierpinski_tetrahedron()
+            };
+            let k = base
+                .with_rotation(q.as_dquat())
+                .expect("a unit rotation")
+                .with_iterations(iterations)
+                .expect("iterations ≥ 1");
+            Fractal::new(k).into_node()
+        }),
+    ]
+}
+
 /// Every operator over `inner` trees.
 fn operator(inner: BoxedStrategy<Node>) -> impl Strategy<Value = Node> {
     let pair = (inner.clone(), inner.clone());
     prop_oneof![
+        (
+            inner.clone(),
+            any::<u64>(),
+            1u32..6,
+            0.3f32..4.0,
+            -0.2f32..0.2
+        )
+            .prop_map(|(s, seed, octaves, frequency, amplitude)| s
+                .displace_fbm(seed, octaves, frequency, amplitude)
+                .into_node()),
         pair.clone().prop_map(|(a, b)| a.union(b).into_node()),
         pair.clone().prop_map(|(a, b)| a.intersect(b).into_node()),
         pair.clone().prop_map(|(a, b)| a.subtract(b).into_node()),
@@ -271,9 +346,11 @@ fn operator(inner: BoxedStrategy<Node>) -> impl Strategy<Value = Node> {
     ]
 }
 
-/// Random trees of depth at most 4 (a leaf has depth 1).
+/// Random trees of depth at most 4 (a leaf has depth 1): a primitive or (one time in
+/// eight) a fractal at the leaves.
 fn tree() -> impl Strategy<Value = Node> {
-    primitive().prop_recursive(3, 48, 3, |inner| operator(inner.boxed()))
+    prop_oneof![7 => primitive(), 1 => fractal()]
+        .prop_recursive(3, 48, 3, |inner| operator(inner.boxed()))
 }
 
 /// A small random grid over roughly [−2, 2.5]³.
@@ -400,6 +477,81 @@ fn kind(node: &Node) -> String {
         .to_owned()
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig {
+        cases: cases(96),
+        failure_persistence: Some(Box::new(FileFailurePersistence::Direct(
+            "tests/sdf.proptest-regressions",
+        ))),
+        ..ProptestConfig::default()
+    })]
+
+    /// Random trees compile to modules naga parses and validates (no adapter needed).
+    #[test]
+    fn random_scene_trees_compile_to_valid_wgsl(node in tree()) {
+        let scene = Scene::new(node).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        let shader = compile_scene(&scene).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        let source = shader.source();
+        let module = naga::front::wgsl::parse_str(source)
+            .map_err(|e| TestCaseError::fail(e.emit_to_string(source)))?;
+        naga::valid::Validator::new(
+            naga::valid::ValidationFlags::all(),
+            naga::valid::Capabilities::empty(),
+        )
+        .validate(&module)
+        .map_err(|e| TestCaseError::fail(e.emit_to_string(source)))?;
+        prop_assert_eq!(shader.node_count(), scene.root().node_count());
+    }
+}
+
+// ---- the Mandelbulb ----------------------------------------------------------------------
+
+#[test]
+fn mandelbulb_scenes_match_the_cpu_within_its_bound() {
+    let Some(gpu) = common::gpu() else {
+        return;
+    };
+    let grid = Grid3::cube(-1.4, 1.5, 15);
+    let shift = Vec3::new(0.2, -0.1, 0.0);
+    let (mut worst, mut absolute, mut boundary, mut points) = (0.0f64, 0.0f64, 0usize, 0usize);
+    for (power, strict) in [(8.0, true), (3.0, true), (5.5, false)] {
+        let m = Mandelbulb::new(power)
+            .expect("a valid power")
+            .with_strict_derivative(strict);
+        let alone = Fractal::new(m).into_node();
+        let in_a_tree = Fractal::new(m)
+            .translate(shift)
+            .union(sphere(0.3).translate(Vec3::new(1.2, 0.0, 0.0)))
+            .into_node();
+        for (offset, node) in [(Vec3::ZERO, alone), (shift, in_a_tree)] {
+            let scene = Scene::new(node).expect("a valid scene");
+            let kernel = SceneKernel::new(&gpu, &scene).expect("compiles");
+            let g = kernel.grid(&grid).expect("evaluates");
+            for (p, g) in grid.points().into_iter().zip(g) {
+                points += 1;
+                let c = scene.distance(Vec3::from(p));
+                let diff = (f64::from(c) - f64::from(g)).abs();
+                let d = diff / f64::from(c.abs()).max(1.0);
+                if d <= MANDELBULB_TOLERANCE {
+                    worst = worst.max(d);
+                    absolute = absolute.max(diff);
+                    continue;
+                }
+                let local = (Vec3::from(p) - offset).to_array();
+                assert!(
+                    common::on_a_level_boundary(&m, local),
+                    "power {power} at {p:?}: CPU {c}, GPU {g}"
+                );
+                boundary += 1;
+            }
+        }
+    }
+    eprintln!(
+        "Mandelbulb scenes: {points} points, max |Δ| / max(1, |d|) = {worst:.3e} (absolute \
+         {absolute:.3e}) away from level boundaries; {boundary} points on one beyond the bound"
+    );
+}
+
 // ---- point lists, tiling ----------------------------------------------------------------
 
 fn mixed_scene() -> Scene {
@@ -415,23 +567,38 @@ fn point_lists_match_the_cpu_and_the_grid() {
     let Some(gpu) = common::gpu() else {
         return;
     };
-    let scene = mixed_scene();
-    let kernel = SceneKernel::new(&gpu, &scene).expect("compiles");
-    let grid = Grid3::cube(-1.3, 1.4, 9);
-    let points: Vec<Vec3> = grid.points().into_iter().map(Vec3::from).collect();
-    let from_points = kernel.points(&points).expect("points evaluate");
-    let from_grid = kernel.grid(&grid).expect("grid evaluates");
-    let cpu: Vec<f32> = points.iter().map(|&p| scene.distance(p)).collect();
-    let (d, _) = max_difference(&from_points, &cpu);
-    eprintln!(
-        "point list of {} points: max |GPU − CPU| = {d:.3e}",
-        points.len()
-    );
-    record(d, "point list");
-    assert!(d <= TOLERANCE, "{d:e}");
-    let (dg, _) = max_difference(&from_points, &from_grid);
-    assert!(dg <= TOLERANCE, "points and grid differ by {dg:e}");
-    assert!(kernel.points(&[]).expect("empty").is_empty());
+    // The mixed tree, and the fixed trees with fractals and with noise (the point kernel
+    // sets the noise guard's zero from its own uniform).
+    let fixed = scenes::every_kind();
+    let named = |name: &str| {
+        fixed
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, s)| s.clone())
+            .expect("a fixed scene")
+    };
+    for scene in [
+        mixed_scene(),
+        named("fractals in a tree"),
+        named("displace in a tree"),
+    ] {
+        let kernel = SceneKernel::new(&gpu, &scene).expect("compiles");
+        let grid = Grid3::cube(-1.3, 1.4, 9);
+        let points: Vec<Vec3> = grid.points().into_iter().map(Vec3::from).collect();
+        let from_points = kernel.points(&points).expect("points evaluate");
+        let from_grid = kernel.grid(&grid).expect("grid evaluates");
+        let cpu: Vec<f32> = points.iter().map(|&p| scene.distance(p)).collect();
+        let (d, _) = max_difference(&from_points, &cpu);
+        eprintln!(
+            "point list of {} points: max |GPU − CPU| = {d:.3e}",
+            points.len()
+        );
+        record(d, "point list");
+        assert!(d <= TOLERANCE, "{d:e}");
+        let (dg, _) = max_difference(&from_points, &from_grid);
+        assert!(dg <= TOLERANCE, "points and grid differ by {dg:e}");
+        assert!(kernel.points(&[]).expect("empty").is_empty());
+    }
 }
 
 #[test]
@@ -466,16 +633,43 @@ fn tiles_give_the_same_bits() {
 // ---- bad input --------------------------------------------------------------------------
 
 #[test]
-fn unsupported_nodes_are_named() {
-    let fractal = Fractal::new(fractal_core::Mandelbulb::default()).into_node();
-    let scene = Scene::new(sphere(1.0).union(fractal.translate(Vec3::X)).into_node())
-        .expect("a valid scene");
-    match compile_scene(&scene) {
-        Err(Error::Unsupported(m)) => {
-            assert!(m.contains("Fractal") && m.contains("root.1.0"), "{m}");
-        }
-        other => panic!("expected Unsupported, got {other:?}"),
-    }
+fn fractal_and_noise_sources_are_included_only_when_needed() {
+    let has = |scene: &Scene| {
+        let shader = compile_scene(scene).expect("compiles");
+        let f = shader.functions();
+        (f.contains("fn fractal_distance("), f.contains("fn perlin("))
+    };
+    let plain = Scene::new(sphere(1.0).into_node()).expect("valid");
+    assert_eq!(has(&plain), (false, false));
+    let bulb: Fractal3d = Mandelbulb::default().into();
+    let fractal = Scene::new(
+        sphere(1.0)
+            .union(Fractal::new(bulb).translate(Vec3::X))
+            .into_node(),
+    )
+    .expect("valid");
+    assert_eq!(has(&fractal), (true, false));
+    let noisy = Scene::new(sphere(1.0).displace_fbm(1, 3, 2.0, 0.1).into_node()).expect("valid");
+    assert_eq!(has(&noisy), (false, true));
+    let both = Scene::new(
+        Fractal::new(Kifs::menger_sponge())
+            .displace_fbm(1, 2, 2.0, 0.05)
+            .into_node(),
+    )
+    .expect("valid");
+    assert_eq!(has(&both), (true, true));
+    // Several fractal nodes share the one copy of the estimators.
+    let two = compile_scene(
+        &Scene::new(
+            Fractal::new(Kifs::menger_sponge())
+                .union(Fractal::new(Kifs::sierpinski_tetrahedron()))
+                .into_node(),
+        )
+        .expect("valid"),
+    )
+    .expect("compiles");
+    assert_eq!(two.functions().matches("fn fractal_distance(").count(), 1);
+    assert_eq!(two.node_count(), 3);
 }
 
 #[test]
