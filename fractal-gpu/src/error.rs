@@ -59,4 +59,7 @@ pub enum Error {
     /// An error of the CPU crate whose parameters were given.
     #[error(transparent)]
     Core(#[from] fractal_core::Error),
+    /// An error of fractal-sdf for the parameters given (render settings, image sizes).
+    #[error(transparent)]
+    Sdf(#[from] fractal_sdf::Error),
 }
