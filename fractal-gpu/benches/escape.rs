@@ -8,9 +8,11 @@
 //!
 //! Without an adapter the GPU cases are left out (and say so).
 
+mod common;
+
 use criterion::{Criterion, criterion_group, criterion_main};
 use fractal_core::{Colouring, Complex64, Mandelbrot, Palette, Viewport, render_rgba};
-use fractal_gpu::{EscapeKernel, GpuContext};
+use fractal_gpu::EscapeKernel;
 
 /// The cases: a short name, the fractal, the view and the colouring.
 fn cases() -> Vec<(&'static str, Mandelbrot, Viewport, Colouring)> {
@@ -39,18 +41,8 @@ fn cases() -> Vec<(&'static str, Mandelbrot, Viewport, Colouring)> {
 }
 
 fn escape(c: &mut Criterion) {
-    let gpu = GpuContext::shared()
-        .and_then(|gpu| EscapeKernel::new(&gpu).map(|k| (gpu, k)))
-        .map_err(|e| eprintln!("GPU cases left out: {e}"))
-        .ok();
-    let one_core = rayon::ThreadPoolBuilder::new()
-        .num_threads(1)
-        .build()
-        .expect("a thread pool");
-    let adapter = gpu
-        .as_ref()
-        .map_or_else(|| "no adapter".to_owned(), |(g, _)| g.describe());
-    eprintln!("GPU cases on {adapter}");
+    let gpu = common::gpu_kernel(EscapeKernel::new);
+    let one_core = common::one_core();
     let mut group = c.benchmark_group("escape-512");
     group.sample_size(10);
     for (name, m, view, colouring) in cases() {

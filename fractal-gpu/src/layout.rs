@@ -286,6 +286,8 @@ pub struct NoiseAxis {
 
 pub use crate::fractal3d::Fractal3dParams;
 
+pub use crate::density::{DensityParams, IfsMap};
+
 /// A compiled scene's grid kernel parameters (WGSL `SdfGridParams` of
 /// [`SceneShader::source`](crate::SceneShader::source), binding 0 of its `scene_grid` entry
 /// point): the grid's size and a dispatch's z-slices. The entry point reads the grid's
@@ -328,4 +330,137 @@ pub struct SdfPointParams {
     pub _pad1: u32,
     /// Padding.
     pub _pad2: u32,
+}
+
+/// One light of the ray marcher (WGSL `RaymarchLight`, in
+/// [`RaymarchParams::lights`]): fractal-sdf's [`Light`](fractal_sdf::Light) with what
+/// [`Light::incidence`](fractal_sdf::Light::incidence) computes once per light done on the
+/// host.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct RaymarchLight {
+    /// Directional: the unit direction towards the light (glam's `normalize_or_zero` of the
+    /// light's direction). Point: the position. `.w` unused.
+    pub vector: [f32; 4],
+    /// Directional: the irradiance `colour·intensity`. Point: the colour. Linear RGB, `.w`
+    /// unused.
+    pub colour: [f32; 4],
+    /// 0: directional, 1: point.
+    pub kind: u32,
+    /// Point: the intensity (the irradiance at distance 1).
+    pub intensity: f32,
+    /// Padding.
+    pub _pad0: u32,
+    /// Padding.
+    pub _pad1: u32,
+}
+
+/// The ray marcher's parameters (WGSL `RaymarchParams` of [`wgsl::RAYMARCH`](crate::wgsl::RAYMARCH),
+/// binding 0 of its `raymarch_pixels` entry point): fractal-sdf's
+/// [`Camera`](fractal_sdf::Camera), [`RenderSettings`](fractal_sdf::RenderSettings) and the
+/// scene's bounds and Lipschitz constant, with the image size and a dispatch's rows. The
+/// entry point writes one packed RGBA8 `u32` per pixel (red in the low byte) to binding 1,
+/// x fastest, in workgroups of 8 × 8 with `global_invocation_id.y` counting rows from
+/// `row_start`. Vectors are `[f32; 4]` with `.w` unused.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct RaymarchParams {
+    /// The camera's eye.
+    pub eye: [f32; 4],
+    /// The camera's unit view direction.
+    pub forward: [f32; 4],
+    /// The camera's unit right vector.
+    pub right: [f32; 4],
+    /// The camera's unit up vector.
+    pub up: [f32; 4],
+    /// The lower corner of the scene's bounds (0 on a side flagged infinite).
+    pub bounds_min: [f32; 4],
+    /// The upper corner of the scene's bounds (0 on a side flagged infinite).
+    pub bounds_max: [f32; 4],
+    /// The radiance of rays that miss, linear RGB.
+    pub background: [f32; 4],
+    /// The fog colour, linear RGB.
+    pub fog_colour: [f32; 4],
+    /// The step colouring's cosine palette `a`.
+    pub palette_a: [f32; 4],
+    /// The palette's `b`.
+    pub palette_b: [f32; 4],
+    /// The palette's `c`.
+    pub palette_c: [f32; 4],
+    /// The palette's `d`.
+    pub palette_d: [f32; 4],
+    /// The image width, pixels.
+    pub width: u32,
+    /// The image height, pixels.
+    pub height: u32,
+    /// The first row of the dispatch.
+    pub row_start: u32,
+    /// The rows in the dispatch.
+    pub row_count: u32,
+    /// The most distance evaluations per primary ray (clamped settings).
+    pub max_steps: u32,
+    /// 0: surface colours lit, 1: step count through the palette, 2: normals.
+    pub colour_mode: u32,
+    /// Bits: 1 soft shadows, 2 ambient occlusion, 4 fog, 8 empty bounds (every ray misses).
+    pub flags: u32,
+    /// The lights in use, `0..=16`.
+    pub light_count: u32,
+    /// `tan(fov_y / 2)` as [`Camera::look_at`](fractal_sdf::Camera::look_at) computes it.
+    pub tan_half: f32,
+    /// The farthest `t` marched.
+    pub max_distance: f32,
+    /// The surface threshold at `t = 0`.
+    pub epsilon: f32,
+    /// `pixel_footprint · pixel_angle`, the footprint test's factor on `t`.
+    pub footprint: f32,
+    /// The over-relaxation factor ω.
+    pub omega: f32,
+    /// The scene's Lipschitz constant (sanitised: `≥ 1`, finite).
+    pub lipschitz: f32,
+    /// The step of the tetrahedral normals, scene units.
+    pub normal_step: f32,
+    /// The ambient term.
+    pub ambient: f32,
+    /// The specular strength.
+    pub specular: f32,
+    /// The Blinn–Phong exponent.
+    pub shininess: f32,
+    /// Quilez's shadow sharpness `k`.
+    pub shadow_softness: f32,
+    /// Where shadow rays start.
+    pub shadow_min_t: f32,
+    /// The farthest occluder considered.
+    pub shadow_max_t: f32,
+    /// The most steps of a shadow ray.
+    pub shadow_max_steps: u32,
+    /// The distance that fully shadows a shadow ray.
+    pub shadow_epsilon: f32,
+    /// Ambient-occlusion taps.
+    pub ao_taps: u32,
+    /// The first tap's offset.
+    pub ao_start: f32,
+    /// The taps' spacing.
+    pub ao_step: f32,
+    /// The factor on the summed occlusion.
+    pub ao_strength: f32,
+    /// The weight ratio of successive taps.
+    pub ao_falloff: f32,
+    /// The fog's extinction per scene unit.
+    pub fog_density: f32,
+    /// The step colouring's factor from steps to palette parameter.
+    pub steps_scale: f32,
+    /// 0: clamp, 1: Reinhard.
+    pub tone: u32,
+    /// Reinhard's exposure.
+    pub exposure: f32,
+    /// `1 / gamma` (1 for a gamma that is not positive and finite).
+    pub inv_gamma: f32,
+    /// Bits 0–2: the lower bound on x, y, z is −∞; bits 3–5: the upper bound is +∞.
+    pub bound_flags: u32,
+    /// Padding.
+    pub _pad0: u32,
+    /// Padding.
+    pub _pad1: u32,
+    /// The lights, the first `light_count` in use.
+    pub lights: [RaymarchLight; fractal_sdf::MAX_LIGHTS],
 }

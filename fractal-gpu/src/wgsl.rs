@@ -29,7 +29,8 @@ pub const NOISE: &str = include_str!("wgsl/noise.wgsl");
 /// `@group(0) @binding(0)`, the grid's coordinates at binding 2, and the entry point
 /// `fractal3d_grid` writing one `f32` distance per grid point to binding 1 (workgroups 8 × 8
 /// × 1, `global_invocation_id.z` counting slices from `z_start`). `fractal_distance(p)` is the
-/// function to call from a pipeline of your own.
+/// function to call from a pipeline of your own; `fractal_estimate(p)` gives fractal-core's
+/// `Estimate` (a `FractalEstimate`: distance, iteration count, orbit trap) from the same loop.
 pub const FRACTAL3D: &str = include_str!("wgsl/fractal3d.wgsl");
 
 /// Signed distance functions: fractal-sdf's primitives (3D, and the 2D shapes extrusion and
@@ -39,10 +40,34 @@ pub const FRACTAL3D: &str = include_str!("wgsl/fractal3d.wgsl");
 /// points to it ([`SceneShader::source`](crate::SceneShader::source)).
 pub const SDF: &str = include_str!("wgsl/sdf.wgsl");
 
+/// The sphere-tracing renderer of fractal-sdf (march, normals, ambient occlusion, soft
+/// shadows, Blinn–Phong lights, fog, tone mapping): [`RaymarchParams`](crate::RaymarchParams)
+/// at `@group(0) @binding(0)` and the entry point `raymarch_pixels`, which writes one packed
+/// RGBA8 `u32` per pixel (red in the low byte) to binding 1, in workgroups of 8 × 8 with
+/// `global_invocation_id.y` counting rows from `RaymarchParams::row_start`. Not a module on
+/// its own: it calls `scene_distance` and `scene_surface`, which
+/// [`compile_raymarch`](crate::compile_raymarch) generates for a scene and puts before it
+/// (with the library [`SDF`]).
+pub const RAYMARCH: &str = include_str!("wgsl/raymarch.wgsl");
+
+/// Orbit densities (fractal-core's Buddhabrot family and attractors, fractal-lsys's chaos
+/// game) counted with `atomicAdd`: [`DensityParams`](crate::layout::DensityParams) at
+/// `@group(0) @binding(0)`, the histogram (`array<atomic<u32>>`, channels or maps one after
+/// the other) at binding 1, four `atomic<u32>` counters at binding 2 (contributing samples,
+/// points counted, iterations, the first divergence step, which starts at `u32::MAX`). Four
+/// entry points, workgroups of 64 over `global_invocation_id.x`: `buddhabrot_random`
+/// (samples from PCG hashes), `buddhabrot_given` (samples from binding 3 as `vec2<f32>`, each
+/// one's recorded length written to binding 4), `attractor_chains` and `chaos_chains` (the
+/// [`IfsMap`](crate::layout::IfsMap)s at binding 5). `atomicAdd` wraps: keep each dispatch
+/// series under 2³² recorded points between read-backs, as
+/// [`DensityKernel`](crate::DensityKernel) does.
+pub const DENSITY: &str = include_str!("wgsl/density.wgsl");
+
 /// Every source with its file name, for validation and for tools.
 pub const ALL: &[(&str, &str)] = &[
     ("escape.wgsl", ESCAPE),
     ("noise.wgsl", NOISE),
     ("fractal3d.wgsl", FRACTAL3D),
     ("sdf.wgsl", SDF),
+    ("density.wgsl", DENSITY),
 ];

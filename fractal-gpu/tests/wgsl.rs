@@ -129,6 +129,29 @@ fn fractal3d_params_match_their_wgsl_layout() {
     );
 }
 
+#[test]
+fn density_params_match_their_wgsl_layout() {
+    use fractal_gpu::layout::DensityParams;
+    same_layout(
+        wgsl::DENSITY,
+        "DensityParams",
+        fields!(DensityParams; center, axis, half_size, width, height, kind, flags, first_lo,
+            first_hi, count, steps, last_item, last_steps, transient, seed_lo, seed_hi,
+            min_iterations, map_count, bins, r2, radius, region, coefficients, start, limits,
+            spread, _pad0, _pad1, _pad2),
+    );
+}
+
+#[test]
+fn ifs_maps_match_their_wgsl_layout() {
+    use fractal_gpu::layout::IfsMap;
+    same_layout(
+        wgsl::DENSITY,
+        "IfsMap",
+        fields!(IfsMap; m, t, threshold, _pad),
+    );
+}
+
 mod scenes;
 
 /// A compiled scene's full source, for the layouts of the structs of its entry points.
@@ -189,4 +212,40 @@ fn generated_scene_shaders_parse_and_validate() {
         assert!(shader.functions().ends_with("}\n"), "{name}");
     }
     eprintln!("{} generated scene shaders validated", all.len());
+}
+
+/// A ray marcher's full source, for the layouts of its uniform.
+fn raymarch_source() -> String {
+    use fractal_sdf::{IntoNode, Scene, sphere};
+    let scene = Scene::new(sphere(1.0).into_node()).expect("a valid scene");
+    fractal_gpu::compile_raymarch(&scene)
+        .expect("a sphere compiles")
+        .source()
+        .to_owned()
+}
+
+#[test]
+fn raymarch_params_match_their_wgsl_layout() {
+    use fractal_gpu::layout::RaymarchParams;
+    same_layout(
+        &raymarch_source(),
+        "RaymarchParams",
+        fields!(RaymarchParams; eye, forward, right, up, bounds_min, bounds_max, background,
+            fog_colour, palette_a, palette_b, palette_c, palette_d, width, height, row_start,
+            row_count, max_steps, colour_mode, flags, light_count, tan_half, max_distance,
+            epsilon, footprint, omega, lipschitz, normal_step, ambient, specular, shininess,
+            shadow_softness, shadow_min_t, shadow_max_t, shadow_max_steps, shadow_epsilon,
+            ao_taps, ao_start, ao_step, ao_strength, ao_falloff, fog_density, steps_scale, tone,
+            exposure, inv_gamma, bound_flags, _pad0, _pad1, lights),
+    );
+}
+
+#[test]
+fn raymarch_lights_match_their_wgsl_layout() {
+    use fractal_gpu::layout::RaymarchLight;
+    same_layout(
+        &raymarch_source(),
+        "RaymarchLight",
+        fields!(RaymarchLight; vector, colour, kind, intensity, _pad0, _pad1),
+    );
 }

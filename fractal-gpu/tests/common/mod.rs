@@ -1,6 +1,8 @@
 //! Shared helpers of the GPU tests.
 #![allow(dead_code, reason = "each test file uses a part")]
 
+pub(crate) mod images;
+
 use std::sync::OnceLock;
 
 use fractal_gpu::{EscapeKernel, GpuContext, NoiseKernel};
@@ -43,4 +45,22 @@ pub(crate) fn noise_kernel() -> Option<&'static NoiseKernel> {
             Some(NoiseKernel::new(&gpu).expect("the noise kernels compile"))
         })
         .as_ref()
+}
+
+/// Whether points within 10⁻⁴ of `p` (relative, along each axis) leave the orbit's escape at
+/// different steps: there a 3D fractal's estimate is discontinuous, and any rounding
+/// decides it (tests/fractal3d.rs and tests/sdf.rs exempt such points from the Mandelbulb's
+/// bound).
+pub(crate) fn on_a_level_boundary<F: fractal_core::DistanceEstimator<f32>>(
+    f: &F,
+    p: [f32; 3],
+) -> bool {
+    let k = f.estimate(p).iterations;
+    (0..3).any(|axis| {
+        [-1e-4f32, 1e-4].iter().any(|&e| {
+            let mut q = p;
+            q[axis] += e * q[axis].abs().max(1e-3);
+            f.estimate(q).iterations != k
+        })
+    })
 }
