@@ -5,7 +5,14 @@
 //! cargo run --release --example attractor -- --kind dejong --params 1.4,-2.3,2.4,-2.1
 //! cargo run --release --example attractor -- --kind henon --params 1.4,0.3
 //! cargo run --release --example attractor -- --kind lorenz --palette ocean
+//! cargo run --release --example attractor -- --kind clifford --gpu   # through fractal-gpu
 //! ```
+//!
+//! With `--gpu` the orbits run on the GPU in f32 (without an adapter the example says so and
+//! renders on the CPU). The maps' orbits are cut into chains of 16 384 points, each with its
+//! own start and transient, for parallel work: the maps forget their starts within the
+//! transient. The Lorenz flow does not (its chains would follow the same path for a while),
+//! so it runs one GPU chain per orbit.
 //!
 //! Without `--re/--im/--zoom` each kind gets a view that frames its attractor. It also prints
 //! the largest Lyapunov exponent of the chosen parameters.
@@ -16,9 +23,10 @@ use clap::Parser;
 use clap::builder::PossibleValuesParser;
 use examples::{DelayedProgress, DensityArgs, Report, ViewArgs, parse_with_defaults, save_png};
 use fractal_core::{
-    Attractor, AttractorSampling, Clifford, Complex64, DeJong, Henon, Lorenz, ToneMap, Viewport,
+    AttractorSampling, Clifford, Complex64, DeJong, Henon, Lorenz, ToneMap, Viewport,
     lyapunov_exponent, render_attractor_with_progress,
 };
+use fractal_gpu::{DensityKernel, GpuAttractor};
 
 /// Strange attractors as densities.
 #[derive(Parser)]
@@ -68,7 +76,7 @@ fn params<const N: usize>(given: &[f64], default: [f64; N]) -> Result<[f64; N], 
     })
 }
 
-fn draw<A: Attractor + Sync>(cli: &Cli, attractor: &A, start: Instant) -> Result<(), Report> {
+fn draw<A: GpuAttractor + Sync>(cli: &Cli, attractor: &A, start: Instant) -> Result<(), Report> {
     let view = if cli.view.zoom == 1.0 && cli.view.re == 0.0 && cli.view.im == 0.0 {
         let (centre, height) = default_window(&cli.kind);
         Viewport::new(centre, height, cli.view.width, cli.view.height)?
@@ -83,17 +91,27 @@ fn draw<A: Attractor + Sync>(cli: &Cli, attractor: &A, start: Instant) -> Result
     let bar = DelayedProgress::new(&cli.kind, "chunks", 1);
     let progress = |done: u64, total: u64| bar.set(done, total);
     let tone: ToneMap = cli.density.tone_map();
-    let image = render_attractor_with_progress(
-        attractor,
-        &view,
-        &sampling,
-        tone,
-        &cli.density.palette()?,
-        &progress,
-    )?;
+    let palette = cli.density.palette()?;
+    let gpu = examples::gpu::requested(cli.view.gpu, DensityKernel::new);
+    let on = if gpu.is_some() { "GPU" } else { "CPU" };
+    let image = match gpu {
+        Some(kernel) => {
+            let kernel = if cli.kind == "lorenz" {
+                kernel
+            } else {
+                kernel.with_chain_length(1 << 14)
+            };
+            kernel
+                .attractor(attractor, &view, &sampling)?
+                .to_rgba(tone, &palette)
+        }
+        None => {
+            render_attractor_with_progress(attractor, &view, &sampling, tone, &palette, &progress)?
+        }
+    };
     bar.finish();
     let what = format!(
-        "{}, {} points, largest Lyapunov exponent {lyapunov:.3}, {}",
+        "{}, {} points on the {on}, largest Lyapunov exponent {lyapunov:.3}, {}",
         cli.kind,
         sampling.points(),
         cli.density.describe()

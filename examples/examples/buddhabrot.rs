@@ -5,7 +5,13 @@
 //! cargo run --release --example buddhabrot -- --nebulabrot       # 5000 / 500 / 50 into R, G, B
 //! cargo run --release --example buddhabrot -- --orbits bounded --iterations 500
 //! cargo run --release --example buddhabrot -- --metropolis --re -0.1 --im 0.95 --zoom 30
+//! cargo run --release --example buddhabrot -- --gpu              # through fractal-gpu, f32
 //! ```
+//!
+//! With `--gpu` the orbits run on the GPU in f32, from samples hashed on the GPU (another
+//! sample of the same density, not the CPU's image bit for bit). Without an adapter, or
+//! with `--metropolis` (its chains are sequential), the example says so and renders on the
+//! CPU.
 //!
 //! The picture is rotated a quarter turn by default (`--rotation 90`), the way the
 //! Buddhabrot is usually shown, with the "head" up.
@@ -16,6 +22,7 @@ use clap::Parser;
 use clap::builder::PossibleValuesParser;
 use examples::{DelayedProgress, DensityArgs, Report, ViewArgs, parse_with_defaults, save_png};
 use fractal_core::{Buddhabrot, Metropolis, Nebulabrot, Orbits, Sampling};
+use fractal_gpu::DensityKernel;
 
 /// Densities of Mandelbrot orbits.
 #[derive(Parser)]
@@ -80,21 +87,33 @@ fn main() -> Result<(), Report> {
         .with_samples(cli.samples)?
         .with_seed(cli.seed)
         .with_iterations(cli.min_iterations, max)?;
+    let mut gpu = examples::gpu::requested(cli.view.gpu, DensityKernel::new);
+    if gpu.is_some() && cli.metropolis {
+        println!("--gpu: Metropolis sampling runs on the CPU only; rendering on the CPU");
+        gpu = None;
+    }
     let start = Instant::now();
     let bar = DelayedProgress::new("orbits", "samples", cli.samples);
     let progress = |done: u64, total: u64| bar.set(done, total);
     let tone = cli.density.tone_map();
+    let on = if gpu.is_some() { "GPU" } else { "CPU" };
     let (image, what) = if cli.nebulabrot {
         let limits = [cli.limits[0], cli.limits[1], cli.limits[2]];
         let nebula = Nebulabrot::new_with_limits(base, limits)?;
-        let image = nebula.render_with_progress(tone, &progress)?;
-        let what = format!("Nebulabrot {limits:?}, {} samples", cli.samples);
+        let image = match &gpu {
+            Some(kernel) => kernel.nebulabrot(&nebula)?.to_rgba(tone)?,
+            None => nebula.render_with_progress(tone, &progress)?,
+        };
+        let what = format!("Nebulabrot {limits:?}, {} samples on the {on}", cli.samples);
         (image, what)
     } else {
-        let density = base.density_with_progress(&progress);
+        let density = match &gpu {
+            Some(kernel) => kernel.buddhabrot(&base)?,
+            None => base.density_with_progress(&progress),
+        };
         let image = density.to_rgba(tone, &cli.density.palette()?);
         let what = format!(
-            "{} orbits, {} samples, {:.1}% contributing, {}",
+            "{} orbits, {} samples on the {on}, {:.1}% contributing, {}",
             cli.orbits,
             cli.samples,
             100.0 * density.stats.contributing_fraction(),

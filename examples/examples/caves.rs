@@ -4,13 +4,18 @@
 //! ```sh
 //! cargo run --release --example caves
 //! cargo run --release --example caves -- --seed 4 --slices 4 --z-step 24
+//! cargo run --release --example caves -- --gpu     # the 3D noise fields on the GPU
 //! ```
+//!
+//! With `--gpu` the densities' 3D noise fields are filled by fractal-gpu and combined on the
+//! CPU with fractal-noise's formulas; without an adapter it says so and fills on the CPU.
 
 use std::path::PathBuf;
 use std::time::Instant;
 
 use clap::Parser;
-use examples::noise::cave_slices;
+use examples::gpu::NoiseBackend;
+use examples::noise::cave_slices_on;
 use examples::{Report, save_png};
 
 /// Slices of a voxel world with caves.
@@ -35,21 +40,30 @@ struct Cli {
     /// Where to write the PNG.
     #[arg(long, short, default_value = "caves.png")]
     output: PathBuf,
+    /// Fill the 3D noise fields on the GPU through fractal-gpu; Mesa's lavapipe works as a
+    /// software GPU.
+    #[arg(long)]
+    gpu: bool,
 }
 
 fn main() -> Result<(), Report> {
     let cli = Cli::parse();
+    let backend = NoiseBackend::requested(cli.gpu);
     let start = Instant::now();
-    let image = cave_slices(
+    let image = cave_slices_on(
         cli.seed,
         cli.width as usize,
         cli.height as usize,
         cli.slices as usize,
         cli.z_step,
+        backend,
     )?;
     let what = format!(
-        "seed {}, {} slices {} apart",
-        cli.seed, cli.slices, cli.z_step
+        "seed {}, {} slices {} apart, noise on {}",
+        cli.seed,
+        cli.slices,
+        cli.z_step,
+        backend.describe()
     );
     save_png(&image, &cli.output, &what, start)?;
     Ok(())

@@ -6,11 +6,16 @@
 //! cargo run --release --example clouds
 //! cargo run --release --example clouds -- --seed 4 --coverage 0.8 --width 1280 --height 720
 //! ```
+//!
+//! There is no GPU path yet: fractal-gpu's ray marcher renders SDF scenes, not participating
+//! media (no transmittance, phase function or light march), so `--gpu` is refused with an
+//! error saying so.
 
 use std::path::PathBuf;
 use std::time::Instant;
 
 use clap::Parser;
+use examples::gpu::NoGpuPath;
 use examples::sdf::render_cloud_layer;
 use examples::{Report, save_png};
 
@@ -33,10 +38,20 @@ struct Cli {
     /// Where to write the image.
     #[arg(long, short, default_value = "clouds.png")]
     output: PathBuf,
+    /// Not available yet for this example: fractal-gpu has no volumetric marcher, so this
+    /// fails with an error saying so.
+    #[arg(long)]
+    gpu: bool,
 }
 
 fn main() -> Result<(), Report> {
     let cli = Cli::parse();
+    NoGpuPath::check(
+        cli.gpu,
+        "clouds",
+        "fractal-gpu's ray marcher renders SDF scenes; it has no volumetric marcher for \
+         participating media",
+    )?;
     let start = Instant::now();
     let image = render_cloud_layer(cli.seed, cli.coverage, cli.width, cli.height)?;
     let what = format!("seed {}, coverage {}", cli.seed, cli.coverage);

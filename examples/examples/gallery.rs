@@ -4,11 +4,13 @@
 //! ```text
 //! cargo run --release --example gallery
 //! cargo run --release --example gallery -- --out-dir /tmp/gallery --only seahorse-valley
-//! cargo run --release --example gallery -- --cpu    # escape-time pictures on the CPU too
+//! cargo run --release --example gallery -- --cpu    # every picture on the CPU
 //! ```
 //!
-//! The escape-time pictures go through fractal-gpu where a GPU adapter exists (a software
-//! one counts) and their view is coarse enough for f32; the page says where each was drawn.
+//! Where a GPU adapter exists (a software one counts) the escape-time pictures whose view is
+//! coarse enough for f32 and the ray-marched CSG scene go through fractal-gpu; the page says
+//! where each was drawn. The other pictures stay on the CPU: their GPU kernels either give
+//! another random sample (the densities) or are slower than the CPU on a software adapter.
 //!
 //! The entries are listed in [`entries`]; add a family by pushing one more.
 
@@ -38,7 +40,7 @@ struct Cli {
     /// List the entries and exit.
     #[arg(long)]
     list: bool,
-    /// Render the escape-time pictures on the CPU even where a GPU adapter exists.
+    /// Render every picture on the CPU even where a GPU adapter exists.
     #[arg(long)]
     cpu: bool,
 }
@@ -375,11 +377,21 @@ fn sdf() -> Vec<Entry> {
     };
     let mut entries =
         vec![
-        Entry::new("sdf-csg", "Constructive solid geometry, ray marched", || {
-            let scene = fractal_sdf::Scene::new(examples::sdf::csg_scene())?;
-            let settings = examples::sdf::csg_settings();
-            Ok(fractal_sdf::render(&scene, &csg_camera()?, &settings, WIDTH, HEIGHT)?)
-        })
+        Entry::with_gpu(
+            "sdf-csg",
+            "Constructive solid geometry, ray marched",
+            || {
+                let scene = fractal_sdf::Scene::new(examples::sdf::csg_scene())?;
+                let settings = examples::sdf::csg_settings();
+                Ok(fractal_sdf::render(&scene, &csg_camera()?, &settings, WIDTH, HEIGHT)?)
+            },
+            |gpu| {
+                let scene = fractal_sdf::Scene::new(examples::sdf::csg_scene())?;
+                let settings = examples::sdf::csg_settings();
+                let renderer = fractal_gpu::SceneRenderer::new(gpu, &scene)?;
+                Ok(renderer.render(&csg_camera()?, &settings, WIDTH, HEIGHT)?)
+            },
+        )
         .param("figure", "(rounded cube ∩ sphere) − three crossed cylinders")
         .param(
             "around it",

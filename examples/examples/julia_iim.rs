@@ -5,11 +5,16 @@
 //! cargo run --release --example julia_iim -- --method miim --c-re 0 --c-im 1
 //! cargo run --release --example julia_iim -- --method quaternion --c-re -0.2 --c-im 0.6 --c-j 0.2
 //! ```
+//!
+//! There is no GPU path: inverse iteration is a random walk (iim, quaternion) or a depth-first
+//! search with per-pixel caps (miim), and fractal-gpu has no kernel for either, so `--gpu`
+//! (shared with the escape-time examples) is refused with an error saying so.
 
 use std::time::Instant;
 
 use clap::Parser;
 use clap::builder::PossibleValuesParser;
+use examples::gpu::NoGpuPath;
 use examples::{DelayedProgress, DensityArgs, Report, ViewArgs, parse_with_defaults, save_png};
 use fractal_core::{
     Complex64, InverseIteration, ModifiedInverseIteration, Quaternion64, QuaternionInverseIteration,
@@ -55,6 +60,11 @@ fn main() -> Result<(), Report> {
         ("supersample", "1"),
         ("output", "julia_iim.png"),
     ]);
+    NoGpuPath::check(
+        cli.view.gpu,
+        "julia_iim",
+        "fractal-gpu has no inverse-iteration kernel",
+    )?;
     let view = cli.view.viewport()?;
     let c = Complex64::new(cli.c_re, cli.c_im);
     let start = Instant::now();

@@ -13,6 +13,9 @@
 //! ```
 //!
 //! A bad file gives the parser's message with its line and column.
+//!
+//! There is no GPU path (fractal-gpu has no L-system, turtle or rasteriser kernel); `--gpu`
+//! is accepted, like every example's, and refused with an error saying so.
 
 use std::fs::File;
 use std::io::{BufWriter, Write};
@@ -20,6 +23,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use clap::Parser;
+use examples::gpu::NoGpuPath;
 use examples::lsys::{
     drawing_3d, grammar_dir, load_grammar, render_2d, render_tree, tree_mesh, turtle_2d,
 };
@@ -52,6 +56,10 @@ struct Cli {
     /// List the shipped grammar files and exit.
     #[arg(long)]
     list: bool,
+    /// Not available for this example: fractal-gpu has no L-system kernel, so this fails
+    /// with an error saying so.
+    #[arg(long)]
+    gpu: bool,
 }
 
 fn create(path: &PathBuf) -> Result<BufWriter<File>, Report> {
@@ -62,6 +70,11 @@ fn create(path: &PathBuf) -> Result<BufWriter<File>, Report> {
 
 fn main() -> Result<(), Report> {
     let cli = Cli::parse();
+    NoGpuPath::check(
+        cli.gpu,
+        "lsystem",
+        "fractal-gpu has no L-system, turtle or rasteriser kernel",
+    )?;
     if cli.list {
         let mut names: Vec<String> = std::fs::read_dir(grammar_dir())?
             .filter_map(Result::ok)

@@ -10,7 +10,12 @@
 //! cargo run --release --example raymarch
 //! cargo run --release --example raymarch -- --save-scene scene.json
 //! cargo run --release --example raymarch -- --scene scene.json --width 1280 --height 720
+//! cargo run --release --example raymarch -- --gpu
 //! ```
+//!
+//! With `--gpu` the image is ray-marched by fractal-gpu's `SceneRenderer` (the same march,
+//! shading and tone mapping in WGSL); without a usable adapter the example says why on
+//! standard error and renders on the CPU instead.
 
 use std::fs;
 use std::path::PathBuf;
@@ -19,7 +24,8 @@ use std::time::Instant;
 use clap::Parser;
 use examples::sdf::{csg_camera, csg_scene, csg_settings};
 use examples::{Context, Report, save_png};
-use fractal_sdf::{Scene, render};
+use fractal_gpu::SceneRenderer;
+use fractal_sdf::{Camera, RenderSettings, Scene, render};
 
 /// Ray-marches a CSG scene to a PNG.
 #[derive(Parser)]
@@ -41,6 +47,27 @@ struct Cli {
     /// Where to write the image.
     #[arg(long, short, default_value = "raymarch.png")]
     output: PathBuf,
+    /// Ray-march on the GPU through fractal-gpu (falls back to the CPU, with a warning, when
+    /// no adapter can be used).
+    #[arg(long)]
+    gpu: bool,
+}
+
+/// The image on the GPU when `gpu` is set and one can be used, else on the CPU.
+fn render_on(
+    gpu: bool,
+    scene: &Scene,
+    camera: &Camera,
+    settings: &RenderSettings,
+    width: u32,
+    height: u32,
+) -> Result<(fractal_core::RgbaImage, &'static str), Report> {
+    if let Some(renderer) =
+        examples::gpu::requested(gpu, |context| SceneRenderer::new(context, scene))
+    {
+        return Ok((renderer.render(camera, settings, width, height)?, "GPU"));
+    }
+    Ok((render(scene, camera, settings, width, height)?, "CPU"))
 }
 
 fn main() -> Result<(), Report> {
@@ -63,14 +90,18 @@ fn main() -> Result<(), Report> {
         None => Scene::new(csg_scene())?,
     };
     let start = Instant::now();
-    let image = render(
+    let (image, side) = render_on(
+        cli.gpu,
         &scene,
         &csg_camera()?,
         &csg_settings(),
         cli.width,
         cli.height,
     )?;
-    let what = format!("{} nodes, shadows and AO", scene.root().node_count());
+    let what = format!(
+        "{} nodes, shadows and AO, on the {side}",
+        scene.root().node_count()
+    );
     save_png(&image, &cli.output, &what, start)?;
     Ok(())
 }

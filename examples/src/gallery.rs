@@ -12,13 +12,14 @@ use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use fractal_core::{Colouring, Complex64, EscapeTime, RgbaImage, Viewport, render_iterations};
-use fractal_gpu::GpuEscapeTime;
+use fractal_gpu::{GpuContext, GpuEscapeTime};
 
 use crate::gpu::{Backend, f32_is_enough};
 
 use crate::{Context, describe_colouring, render_with_progress};
 
-/// Renders one picture of the gallery on the given backend (only escape-time entries use it).
+/// Renders one picture of the gallery on the given backend (escape-time entries and those
+/// made with [`Entry::with_gpu`] use it).
 pub type RenderFn = Box<dyn Fn(Backend) -> Result<RgbaImage, Box<dyn Error>>>;
 
 /// One picture of the gallery.
@@ -33,6 +34,8 @@ pub struct Entry {
     pub params: Vec<(String, String)>,
     /// The view, for escape-time entries (which the GPU can render).
     gpu_view: Option<Viewport>,
+    /// Whether the entry renders on the GPU whenever the backend is one ([`Entry::with_gpu`]).
+    gpu_always: bool,
     render: RenderFn,
 }
 
@@ -54,13 +57,39 @@ impl Entry {
         title: impl Into<String>,
         render: impl Fn() -> Result<RgbaImage, Box<dyn Error>> + 'static,
     ) -> Self {
+        Self::drawn_by(name, title, false, Box::new(move |_| render()))
+    }
+
+    /// An entry drawn by `gpu` on the GPU backend's context, and by `cpu` on the CPU backend,
+    /// with an empty parameter table.
+    pub fn with_gpu(
+        name: impl Into<String>,
+        title: impl Into<String>,
+        cpu: impl Fn() -> Result<RgbaImage, Box<dyn Error>> + 'static,
+        gpu: impl Fn(&GpuContext) -> Result<RgbaImage, Box<dyn Error>> + 'static,
+    ) -> Self {
+        let render = move |backend| match backend {
+            Backend::Gpu(kernel) => gpu(kernel.context()),
+            Backend::Cpu => cpu(),
+        };
+        Self::drawn_by(name, title, true, Box::new(render))
+    }
+
+    /// An entry with no description, parameters or view, drawn by `render`.
+    fn drawn_by(
+        name: impl Into<String>,
+        title: impl Into<String>,
+        gpu_always: bool,
+        render: RenderFn,
+    ) -> Self {
         Self {
             name: name.into(),
             title: title.into(),
             description: String::new(),
             params: Vec::new(),
             gpu_view: None,
-            render: Box::new(move |_| render()),
+            gpu_always,
+            render,
         }
     }
 
@@ -127,6 +156,7 @@ impl Entry {
             description: String::new(),
             params,
             gpu_view: Some(view),
+            gpu_always: false,
             render: Box::new(render),
         }
     }
@@ -145,8 +175,8 @@ impl Entry {
         self
     }
 
-    /// Renders the picture on `backend` (escape-time entries whose view f32 resolves) or on
-    /// the CPU.
+    /// Renders the picture on `backend` (escape-time entries whose view f32 resolves, and
+    /// entries made with [`Entry::with_gpu`]) or on the CPU.
     ///
     /// # Errors
     /// Whatever the render closure returns.
@@ -157,6 +187,7 @@ impl Entry {
     /// Where [`render`](Self::render) draws this entry on `backend`.
     pub fn rendered_on(&self, backend: Backend) -> String {
         match (backend, &self.gpu_view) {
+            (Backend::Gpu(_), _) if self.gpu_always => backend.describe(),
             (Backend::Gpu(_), Some(view)) if f32_is_enough(view) => backend.describe(),
             (Backend::Gpu(_), Some(_)) => "CPU (f64: the zoom is too deep for f32)".to_owned(),
             _ => "CPU".to_owned(),

@@ -1,17 +1,25 @@
 //! The pictures of fractal-noise, shared by the `noise`, `terrain` and `caves` examples and
 //! the gallery: a contact sheet of every kernel and fractal sum, a hill-shaded terrain map
 //! with its chunked mesh, and slices of a voxel world with caves.
+//!
+//! Each picture is made on a [`NoiseBackend`]: its noise fields are filled by fractal-noise on
+//! the CPU or by fractal-gpu's noise kernels, and the rest (colouring, shading, combining
+//! fields, meshing) is the same code on the CPU either way. The functions without `_on`
+//! are the CPU pictures.
 
 use std::error::Error;
 use std::path::Path;
 
 use fractal_core::{Gradient, Palette, RgbaImage, to_rgba8};
+use fractal_gpu::GpuNoise;
 use fractal_noise::{
     Billow, CaveParams, CaveShape, Caves, ChunkLayout, ChunkManager, Fbm, Grid, HeightField,
     Hybrid, Metric, Noise, NoiseExt, NoiseGradient, Octaves, Periodic, Perlin, Redistribution,
     ReferencePerlin, Ridged, Simplex, TerrainDensity, TerrainMesh, TerrainParams, Turbulence,
     Value, ValueCubic, Warp, White, Worley, WorleyOutput, mesh_chunks, write_obj,
 };
+
+use crate::gpu::NoiseBackend;
 
 type Res<T> = Result<T, Box<dyn Error>>;
 
@@ -23,20 +31,45 @@ struct Tile {
     range: [f32; 2],
 }
 
-/// Fills a `size`² tile spanning `cells` lattice cells of `noise`, whose values lie in
-/// `range`.
-fn tile<N: Noise<2> + Sync>(
+/// The grid of a `size`² tile spanning `cells` lattice cells (sample centres).
+fn tile_grid(size: usize, cells: f64) -> Res<Grid<2>> {
+    let step = cells / size as f64;
+    Ok(Grid::new(
+        [0.5 * step, 0.5 * step],
+        [step, step],
+        [size, size],
+    )?)
+}
+
+/// Fills a `size`² tile spanning `cells` lattice cells of `noise` on `backend`, whose values
+/// lie in `range`.
+fn tile<N: GpuNoise<2> + Noise<2> + Sync>(
+    backend: NoiseBackend,
     name: &'static str,
     noise: &N,
     size: usize,
     cells: f64,
     range: [f32; 2],
 ) -> Res<Tile> {
-    let step = cells / size as f64;
-    let grid = Grid::new([0.5 * step, 0.5 * step], [step, step], [size, size])?;
     Ok(Tile {
         name,
-        values: noise.fill_grid_par(&grid),
+        values: backend.fill(noise, &tile_grid(size, cells)?)?,
+        range,
+    })
+}
+
+/// [`tile`] on the CPU, for the noises fractal-gpu does not mirror (periodic lattices and
+/// reference Perlin).
+fn cpu_tile<N: Noise<2> + Sync>(
+    name: &'static str,
+    noise: &N,
+    size: usize,
+    cells: f64,
+    range: [f32; 2],
+) -> Res<Tile> {
+    Ok(Tile {
+        name,
+        values: noise.fill_grid_par(&tile_grid(size, cells)?),
         range,
     })
 }
@@ -74,12 +107,25 @@ pub const SHEET_TILES: [&str; 20] = [
     "reference Perlin (z = 0)",
 ];
 
+/// The tiles of [`SHEET_TILES`] that are filled on the CPU even on the GPU backend:
+/// fractal-gpu does not mirror periodic lattices or reference Perlin.
+pub const CPU_ONLY_TILES: [&str; 2] = ["periodic Perlin, 2 × 2 tiles", "reference Perlin (z = 0)"];
+
 /// A contact sheet: one `tile`² square per kernel and fractal sum, five to a row, in the
 /// order of [`SHEET_TILES`], each mapped from its documented range to grey.
 ///
 /// # Errors
 /// A tile size of 0 or one too large for an image.
 pub fn noise_sheet(seed: u64, tile_size: usize) -> Res<RgbaImage> {
+    noise_sheet_on(seed, tile_size, NoiseBackend::Cpu)
+}
+
+/// [`noise_sheet`] with its tiles filled on `backend` (but [`CPU_ONLY_TILES`] on the CPU).
+///
+/// # Errors
+/// A tile size of 0 or one too large for an image; on the GPU, fractal-gpu's errors.
+pub fn noise_sheet_on(seed: u64, tile_size: usize, backend: NoiseBackend) -> Res<RgbaImage> {
+    let b = backend;
     let s = tile_size;
     let cells = 6.0;
     let octaves = Octaves::new(6)?;
@@ -100,68 +146,72 @@ pub fn noise_sheet(seed: u64, tile_size: usize) -> Res<RgbaImage> {
     let periodic = Periodic::new(Perlin::new(seed), [3, 3])?;
     let [hlo, hhi] = hybrid.range();
     let tiles = vec![
-        tile("Perlin", &Perlin::new(seed), s, cells, [-1.0, 1.0])?,
-        tile("simplex", &Simplex::new(seed), s, cells, [-1.0, 1.0])?,
-        tile("value", &Value::new(seed), s, cells, [-1.0, 1.0])?,
+        tile(b, "Perlin", &Perlin::new(seed), s, cells, [-1.0, 1.0])?,
+        tile(b, "simplex", &Simplex::new(seed), s, cells, [-1.0, 1.0])?,
+        tile(b, "value", &Value::new(seed), s, cells, [-1.0, 1.0])?,
         tile(
+            b,
             "cubic value",
             &ValueCubic::new(seed),
             s,
             cells,
             signed(&ValueCubic::new(seed)),
         )?,
-        tile("white", &White::new(seed), s, 32.0, [-1.0, 1.0])?,
-        tile("Worley F1", &worley, s, cells, positive(&worley))?,
+        tile(b, "white", &White::new(seed), s, 32.0, [-1.0, 1.0])?,
+        tile(b, "Worley F1", &worley, s, cells, positive(&worley))?,
         {
             let w = worley.with_output(WorleyOutput::F2);
-            tile("Worley F2", &w, s, cells, positive(&w))?
+            tile(b, "Worley F2", &w, s, cells, positive(&w))?
         },
         {
             let w = worley.with_output(WorleyOutput::F2MinusF1);
-            tile("Worley F2 − F1", &w, s, cells, positive(&w))?
+            tile(b, "Worley F2 − F1", &w, s, cells, positive(&w))?
         },
         {
             let w = worley.with_metric(Metric::Manhattan);
-            tile("Worley F1, Manhattan", &w, s, cells, positive(&w))?
+            tile(b, "Worley F1, Manhattan", &w, s, cells, positive(&w))?
         },
         {
             let w = worley.with_metric(Metric::Chebyshev);
-            tile("Worley F1, Chebyshev", &w, s, cells, positive(&w))?
+            tile(b, "Worley F1, Chebyshev", &w, s, cells, positive(&w))?
         },
-        tile("FBM (simplex)", &fbm, s, cells / 2.0, [-0.75, 0.75])?,
+        tile(b, "FBM (simplex)", &fbm, s, cells / 2.0, [-0.75, 0.75])?,
         tile(
+            b,
             "ridged multifractal",
             &ridged,
             s,
             cells / 2.0,
             positive(&ridged),
         )?,
-        tile("billow", &billow, s, cells / 2.0, signed(&billow))?,
-        tile("turbulence", &turbulence, s, cells / 2.0, [0.0, 0.75])?,
+        tile(b, "billow", &billow, s, cells / 2.0, signed(&billow))?,
+        tile(b, "turbulence", &turbulence, s, cells / 2.0, [0.0, 0.75])?,
         tile(
+            b,
             "hybrid multifractal",
             &hybrid,
             s,
             cells / 2.0,
             [hlo.max(-1.5), hhi.min(1.5)],
         )?,
-        tile("domain warp", &warp, s, cells, [-1.0, 1.0])?,
+        tile(b, "domain warp", &warp, s, cells, [-1.0, 1.0])?,
         tile(
+            b,
             "fractal warp (FBM field)",
             &fractal_warp,
             s,
             cells / 2.0,
             [-0.75, 0.75],
         )?,
-        tile("iterated warp", &iterated, s, cells / 2.0, [-0.75, 0.75])?,
-        tile(
+        tile(b, "iterated warp", &iterated, s, cells / 2.0, [-0.75, 0.75])?,
+        cpu_tile(
             "periodic Perlin, 2 × 2 tiles",
             &periodic,
             s,
             6.0,
             [-1.0, 1.0],
         )?,
-        tile(
+        cpu_tile(
             "reference Perlin (z = 0)",
             &ReferencePerlin::new(),
             s,
@@ -240,10 +290,92 @@ pub fn terrain_image<N: NoiseGradient<2> + Sync>(
     extent: f64,
     sea: f32,
 ) -> Res<RgbaImage> {
+    let grid = terrain_grid(size, extent)?;
+    let heights = field.fill_grid_par(&grid);
+    shade_terrain(field, size, sea, &heights, |i, j| {
+        field.sample_gradient(grid.point([i, j])).gradient
+    })
+}
+
+/// The step, in lattice units of the field's base octave, of the central differences
+/// [`terrain_image_on`] takes on the GPU: small enough that the truncation error of the
+/// finest of six octaves (frequency 32) is about 0.7 % of its term, large enough that the
+/// f32 rounding of the noise (≈ 6·10⁻⁸) makes ≈ 3·10⁻⁵ of the derivative.
+pub const TERRAIN_GRADIENT_STEP: f64 = 1e-3;
+
+/// [`terrain_image`] with the noise filled on `backend`. On the GPU, the heights are the
+/// field's own (the noise filled on the GPU, then the field's redistribution, amplitude and
+/// base on the CPU); the shading gradient is the field's chain rule (amplitude × the
+/// redistribution's slope × frequency) applied to central differences of the noise,
+/// [`TERRAIN_GRADIENT_STEP`] lattice units either side, filled on the GPU (fractal-gpu has no
+/// gradient kernel), so the shading differs from the CPU's analytic one by a fraction of a
+/// colour level.
+///
+/// # Errors
+/// A size of 0 or too large; on the GPU, fractal-gpu's errors.
+pub fn terrain_image_on<N: NoiseGradient<2> + GpuNoise<2> + Sync>(
+    field: &HeightField<N>,
+    size: usize,
+    extent: f64,
+    sea: f32,
+    backend: NoiseBackend,
+) -> Res<RgbaImage> {
+    if !backend.is_gpu() {
+        return terrain_image(field, size, extent, sea);
+    }
+    let grid = terrain_grid(size, extent)?;
+    // The lattice coordinates the field samples its noise at: the world point times the
+    // frequency.
+    let f = field.frequency();
+    let lattice = |dx: f64, dz: f64| -> Res<Grid<2>> {
+        let (o, s) = (grid.origin(), grid.step());
+        Ok(Grid::new(
+            [o[0] * f + dx, o[1] * f + dz],
+            [s[0] * f, s[1] * f],
+            grid.size(),
+        )?)
+    };
+    let h = TERRAIN_GRADIENT_STEP;
+    let noise = backend.fill(field.noise(), &lattice(0.0, 0.0)?)?;
+    let xp = backend.fill(field.noise(), &lattice(h, 0.0)?)?;
+    let xm = backend.fill(field.noise(), &lattice(-h, 0.0)?)?;
+    let zp = backend.fill(field.noise(), &lattice(0.0, h)?)?;
+    let zm = backend.fill(field.noise(), &lattice(0.0, -h)?)?;
+    let bound = field.noise().bound();
+    let redistribution = field.redistribution();
+    let (base, amplitude, f32_frequency) = (field.base(), field.amplitude(), f as f32);
+    let heights: Vec<f32> = noise
+        .iter()
+        .map(|&n| base + amplitude * redistribution.apply(n, bound).0)
+        .collect();
+    shade_terrain(field, size, sea, &heights, |i, j| {
+        let k = i + size * j;
+        let slope = redistribution.apply(noise[k], bound).1;
+        let scale = amplitude * slope;
+        let d = |p: f32, m: f32| ((f64::from(p) - f64::from(m)) / (2.0 * h)) as f32;
+        [
+            scale * (d(xp[k], xm[k]) * f32_frequency),
+            scale * (d(zp[k], zm[k]) * f32_frequency),
+        ]
+    })
+}
+
+/// The sample grid of a `size`² terrain map over `extent` world units centred on the origin.
+fn terrain_grid(size: usize, extent: f64) -> Res<Grid<2>> {
     let step = extent / size as f64;
     let origin = -0.5 * extent + 0.5 * step;
-    let grid = Grid::new([origin, origin], [step, step], [size, size])?;
-    let heights = field.fill_grid_par(&grid);
+    Ok(Grid::new([origin, origin], [step, step], [size, size])?)
+}
+
+/// Colours `heights` (a `size`² map) by height and hill-shades the land above `sea` with
+/// the height gradient `gradient(i, j)`.
+fn shade_terrain<N>(
+    field: &HeightField<N>,
+    size: usize,
+    sea: f32,
+    heights: &[f32],
+    gradient: impl Fn(usize, usize) -> [f32; 2],
+) -> Res<RgbaImage> {
     let [lo, hi] = field.range();
     let ramp = height_ramp()?;
     let light = {
@@ -258,7 +390,7 @@ pub fn terrain_image<N: NoiseGradient<2> + Sync>(
             let u = ((h - lo) / (hi - lo)).clamp(0.0, 1.0);
             let mut c = ramp.sample(u);
             if h > sea {
-                let g = field.sample_gradient(grid.point([i, j])).gradient;
+                let g = gradient(i, j);
                 // normal = normalize(−∂h/∂x, 1, −∂h/∂z); y is up, z runs down the image.
                 let n = [-g[0], 1.0, -g[1]];
                 let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
@@ -337,8 +469,95 @@ pub fn cave_slices(
     slices: usize,
     z_step: f64,
 ) -> Res<RgbaImage> {
-    let (terrain, caves) = cave_world(seed)?;
-    let carved = terrain.carve(caves);
+    cave_slices_on(seed, width, height, slices, z_step, NoiseBackend::Cpu)
+}
+
+/// The solid density and the carved density of `world` at the points of `grid`: on the
+/// CPU fractal-noise's fills of the terrain and of the carved world; on the GPU the noise
+/// fields of both (the terrain's FBM at its frequency, the caves' at theirs and, for tubes,
+/// at [`Caves::TUBE_OFFSET`]) filled there and combined on the CPU with fractal-noise's
+/// formulas.
+fn cave_densities(
+    world: &CaveWorld,
+    grid: &Grid<3>,
+    backend: NoiseBackend,
+) -> Res<(Vec<f32>, Vec<f32>)> {
+    let (terrain, caves) = world;
+    if !backend.is_gpu() {
+        let carved = (*terrain).carve(*caves);
+        return Ok((terrain.fill_grid_par(grid), carved.fill_grid_par(grid)));
+    }
+    let (o, s) = (grid.origin(), grid.step());
+    let lattice = |f: f64, shift: [f64; 3]| -> Res<Grid<3>> {
+        Ok(Grid::new(
+            core::array::from_fn(|a| o[a] * f + shift[a]),
+            s.map(|x| x * f),
+            grid.size(),
+        )?)
+    };
+    let TerrainParams {
+        amplitude,
+        frequency,
+        base_height,
+        height_gradient,
+    } = terrain.params();
+    let n = backend.fill(terrain.noise(), &lattice(frequency, [0.0; 3])?)?;
+    let [width, height, _] = grid.size();
+    // fractal-noise's `TerrainDensity`: amplitude·n + (base − y)·gradient.
+    let solid: Vec<f32> = n
+        .iter()
+        .enumerate()
+        .map(|(k, &n)| {
+            let y = grid.point([k % width, (k / width) % height, k / (width * height)])[1];
+            amplitude * n + ((base_height - y) * height_gradient) as f32
+        })
+        .collect();
+    let CaveParams {
+        frequency,
+        shape,
+        strength,
+    } = caves.params();
+    let c = backend.fill(caves.noise(), &lattice(frequency, [0.0; 3])?)?;
+    // fractal-noise's `Caves`, then `Carved`'s minimum (comparisons as written there, so
+    // NaNs go the same way).
+    let carve: Vec<f32> = match shape {
+        CaveShape::Spaghetti { width } => c.iter().map(|c| strength * (c.abs() - width)).collect(),
+        CaveShape::Tubes { width } => {
+            let c2 = backend.fill(
+                caves.noise(),
+                &lattice(frequency, Caves::<()>::TUBE_OFFSET)?,
+            )?;
+            c.iter()
+                .zip(&c2)
+                .map(|(c, c2)| {
+                    let (a, b) = (c.abs(), c2.abs());
+                    strength * (if b > a { b } else { a } - width)
+                })
+                .collect()
+        }
+        CaveShape::Cheese { threshold } => c.iter().map(|c| strength * (threshold - c)).collect(),
+    };
+    let carved = solid
+        .iter()
+        .zip(&carve)
+        .map(|(&d, &c)| if c < d { c } else { d })
+        .collect();
+    Ok((solid, carved))
+}
+
+/// [`cave_slices`] with the densities' noise filled on `backend`.
+///
+/// # Errors
+/// Sizes of 0 or too large; on the GPU, fractal-gpu's errors.
+pub fn cave_slices_on(
+    seed: u64,
+    width: usize,
+    height: usize,
+    slices: usize,
+    z_step: f64,
+    backend: NoiseBackend,
+) -> Res<RgbaImage> {
+    let world = cave_world(seed)?;
     let gap = 4;
     let total_h = slices * height + (slices - 1) * gap;
     let mut rgba = vec![255u8; width * total_h * 4];
@@ -352,8 +571,7 @@ pub fn cave_slices(
             [1.0, -1.0, 1.0],
             [width, height, 1],
         )?;
-        let solid = terrain.fill_grid_par(&grid);
-        let with_caves = carved.fill_grid_par(&grid);
+        let (solid, with_caves) = cave_densities(&world, &grid, backend)?;
         let y0 = s * (height + gap);
         for j in 0..height {
             let y = top as f32 - j as f32;
