@@ -52,36 +52,67 @@ const FLAG_BY_MAP: u32 = 2;
 /// WGSL source says which family reads which.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
-#[expect(missing_docs, reason = "each field is documented in the WGSL struct")]
 pub struct DensityParams {
+    /// The view's centre in the plane.
     pub center: [f32; 2],
+    /// `(cos θ, sin θ)` divided by the pixel size: plane offsets to pixels.
     pub axis: [f32; 2],
+    /// Half the histogram's width and height, in bins.
     pub half_size: [f32; 2],
+    /// Histogram width in bins.
     pub width: u32,
+    /// Histogram height in bins.
     pub height: u32,
+    /// The attractor (an [`attractor_kind`] constant); unused by the other families.
     pub kind: u32,
+    /// Flag bits: `1` bounded orbits (the anti-Buddhabrot), `2` the chaos game counted per
+    /// map.
     pub flags: u32,
+    /// Low word of the dispatch's first item (sample or chain).
     pub first_lo: u32,
+    /// High word of the dispatch's first item.
     pub first_hi: u32,
+    /// Items in this dispatch.
     pub count: u32,
+    /// Chains: points per chain; unused by the Buddhabrot.
     pub steps: u32,
+    /// Chains: the index of the last chain, which may be shorter.
     pub last_item: u32,
+    /// Chains: the points of the last chain.
     pub last_steps: u32,
+    /// Chains: steps discarded before counting.
     pub transient: u32,
+    /// Low word of the seed.
     pub seed_lo: u32,
+    /// High word of the seed.
     pub seed_hi: u32,
+    /// Buddhabrot: the smallest escape count recorded.
     pub min_iterations: u32,
+    /// Chaos game: the number of maps.
     pub map_count: u32,
+    /// Bins of one channel (`width · height`).
     pub bins: u32,
+    /// Buddhabrot: the squared escape radius.
     pub r2: f32,
+    /// Attractors: the escape radius (a coordinate past it, or NaN, is a divergence).
     pub radius: f32,
+    /// Buddhabrot: the sampled rectangle `(re₀, im₀, re₁ − re₀, im₁ − im₀)`.
     pub region: [f32; 4],
+    /// Attractors: `(a, b, c, d)`, or Lorenz's `(σ, ρ, β, dt)`.
     pub coefficients: [f32; 4],
+    /// Attractors: the start before the offsets `(x, y, z, 0)`; chaos game: the first map's
+    /// fixed point `(x, y)`.
     pub start: [f32; 4],
+    /// Buddhabrot: the channels' iteration limits `(x, y, z)` and the channel count (`w`);
+    /// chaos game: `x` is the last map of positive probability.
     pub limits: [u32; 4],
+    /// Attractors: the half-width of the starting offsets.
     pub spread: f32,
+    /// Padding to the WGSL layout; zero.
     pub _pad0: u32,
+    /// Padding to the WGSL layout; zero.
     pub _pad1: u32,
+    /// Padding to the WGSL layout; zero.
     pub _pad2: u32,
 }
 
@@ -90,11 +121,14 @@ pub struct DensityParams {
 /// cumulative probability up to and including this map in units of 2⁻³².
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
-#[expect(missing_docs, reason = "each field is documented in the WGSL struct")]
 pub struct IfsMap {
+    /// The matrix's columns, glam's `x_axis` then `y_axis`: `x′ = m[0]·x + m[2]·y + t[0]`.
     pub m: [f32; 4],
+    /// The translation.
     pub t: [f32; 2],
+    /// The cumulative probability up to and including this map, in units of 2⁻³².
     pub threshold: u32,
+    /// Padding to the WGSL layout; zero.
     pub _pad: u32,
 }
 

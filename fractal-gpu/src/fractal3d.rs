@@ -31,44 +31,81 @@ pub mod kind {
 /// does not use are zero; the WGSL source says which kind reads which.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
-#[expect(missing_docs, reason = "each field is documented in the WGSL struct")]
 pub struct Fractal3dParams {
+    /// The estimator (a [`fractal3d_kind`](crate::fractal3d_kind) constant).
     pub kind: u32,
+    /// The iteration limit.
     pub iterations: u32,
+    /// Flag bits: `1` the cubic quaternion Julia set, `2` the strict Mandelbulb, `4` a
+    /// rotated KIFS.
     pub flags: u32,
+    /// KIFS: the number of fold planes.
     pub plane_count: u32,
+    /// Quaternion Julia: `c = (r, i, j, k)`.
     pub c: [f32; 4],
+    /// KIFS: the shift `(s − 1)·c` subtracted after scaling, in `xyz`.
     pub shift: [f32; 4],
+    /// The escape-time estimators: the escape radius squared, `R²`.
     pub r2: f32,
+    /// The early-out radius squared.
     pub early2: f32,
+    /// The bounding radius `ρ`.
     pub rho: f32,
+    /// The level term's factor: `ln R²` (Julia), `ln R` (Mandelbulb), `R` (Mandelbox).
     pub level: f32,
+    /// `ln d` (Julia), `ln n` (Mandelbulb), `ln |s|` (Mandelbox).
     pub ln_degree: f32,
+    /// `n` (Mandelbulb) or `s` (Mandelbox).
     pub power: f32,
+    /// `n − 1` (Mandelbulb) or `|s|` (Mandelbox).
     pub power_minus_one: f32,
+    /// Quaternion Julia: the 4D slice `w`.
     pub slice: f32,
+    /// Mandelbox: the box-fold limit.
     pub limit: f32,
+    /// Mandelbox: `r_min²`.
     pub min2: f32,
+    /// Mandelbox: `r_fix²`.
     pub fix2: f32,
+    /// Mandelbox: `r_fix² / r_min²`.
     pub k_min: f32,
+    /// Mandelbox: the negative-scale safety factor.
     pub safety: f32,
+    /// KIFS: the scale `s`.
     pub scale: f32,
+    /// KIFS: the attractor radius.
     pub attractor: f32,
+    /// KIFS: the bail radius squared.
     pub bail2: f32,
+    /// KIFS: the base shape.
     pub shape: u32,
+    /// KIFS: the base shape's size.
     pub shape_size: f32,
+    /// Padding to the WGSL layout; zero.
     pub _pad0: u32,
+    /// Padding to the WGSL layout; zero.
     pub _pad1: u32,
+    /// KIFS: the rotation's rows, in `xyz`.
     pub rows: [[f32; 4]; 3],
+    /// KIFS: per fold plane, the normal in `xyz` and `2 / |n|²` in `w`.
     pub planes: [[f32; 4]; MAX_FOLD_PLANES],
+    /// KIFS: per fold plane `d·|n|`, four to a vector.
     pub offsets: [[f32; 4]; MAX_FOLD_PLANES / 4],
+    /// The grid: points along x.
     pub nx: u32,
+    /// The grid: points along y.
     pub ny: u32,
+    /// The grid: points along z.
     pub nz: u32,
+    /// The first z-slice of this dispatch.
     pub z_start: u32,
+    /// The z-slices of this dispatch.
     pub z_count: u32,
+    /// Padding to the WGSL layout; zero.
     pub _pad2: u32,
+    /// Padding to the WGSL layout; zero.
     pub _pad3: u32,
+    /// Padding to the WGSL layout; zero.
     pub _pad4: u32,
 }
 
