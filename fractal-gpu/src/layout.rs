@@ -93,6 +93,15 @@ pub struct EscapeParams {
     pub tolerance2: f32,
     /// Plane units per sample.
     pub sample_size: f32,
+    /// Always 0: the kernel xors products with it so that the driver cannot fuse or
+    /// reassociate the orbit's arithmetic (WGSL has no way to forbid that).
+    pub zero: u32,
+    /// Padding to the WGSL layout; zero.
+    pub _pad0: u32,
+    /// Padding to the WGSL layout; zero.
+    pub _pad1: u32,
+    /// Padding to the WGSL layout; zero.
+    pub _pad2: u32,
     /// Newton's roots in the first two components.
     pub roots: [[f32; 4]; MAX_ROOTS],
 }

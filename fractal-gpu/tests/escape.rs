@@ -264,11 +264,8 @@ fn full_views_differ_in_at_most_one_percent() {
             "{name}: {:?}",
             &unexplained[..unexplained.len().min(5)]
         );
-        // Where the CPU's own f32 and f64 orbits part on more samples than that (the Burning
-        // Ship's chaotic interior), the GPU may differ as often as f32 itself is uncertain.
-        let bound = MAX_DIFFERING.max(own);
         assert!(
-            share <= bound,
+            share <= MAX_DIFFERING,
             "{name}: {:.3}% of samples differ",
             share * 100.0
         );

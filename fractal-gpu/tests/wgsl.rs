@@ -63,7 +63,7 @@ fn escape_params_match_their_wgsl_layout() {
         fields!(EscapeParams; center_hi, center_lo, rotation, julia_c, relaxation, pixel_size,
             r2, power, power_minus_one, width, height, supersample, max_iterations, family,
             flags, exact_power, root_count, row_start, row_count, bailout, degree, tolerance2,
-            sample_size, roots),
+            sample_size, zero, _pad0, _pad1, _pad2, roots),
     );
 }
 

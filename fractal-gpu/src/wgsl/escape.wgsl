@@ -67,6 +67,12 @@ struct EscapeParams {
     tolerance2: f32,
     // Plane units per sample: the distance scheme measures its lines in samples.
     sample_size: f32,
+    // Always 0; `keep` reads it so the driver cannot fuse or reassociate the orbit's
+    // arithmetic.
+    zero: u32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
     // Newton's roots in .xy.
     roots: array<vec4<f32>, 16>,
 }
@@ -111,20 +117,39 @@ struct EscapeRecord {
 @group(0) @binding(3) var<uniform> colour: ColourParams;
 @group(0) @binding(4) var<storage, read_write> pixels: array<u32>;
 
+// `x`, through an xor with a uniform zero the compiler cannot see: a product passed through
+// it is rounded on its own and cannot be fused into the sum it feeds (an FMA rounds once),
+// and a sum passed through it cannot be regrouped with the next one. The CPU rounds every
+// product and every sum in its order; WGSL cannot say NoContraction, so this does.
+fn keep(x: f32) -> f32 {
+    return bitcast<f32>(bitcast<u32>(x) ^ params.zero);
+}
+
+// |z|², as fractal-core's escape test rounds it.
+fn norm_sqr(z: vec2<f32>) -> f32 {
+    return keep(z.x * z.x) + keep(z.y * z.y);
+}
+
 // Complex multiplication as num-complex writes it.
 fn cmul(a: vec2<f32>, b: vec2<f32>) -> vec2<f32> {
-    return vec2<f32>(a.x * b.x - a.y * b.y, a.x * b.y + a.y * b.x);
+    return vec2<f32>(
+        keep(a.x * b.x) - keep(a.y * b.y),
+        keep(a.x * b.y) + keep(a.y * b.x),
+    );
 }
 
 // Complex division as num-complex writes it.
 fn cdiv(a: vec2<f32>, b: vec2<f32>) -> vec2<f32> {
-    let n = b.x * b.x + b.y * b.y;
-    return vec2<f32>((a.x * b.x + a.y * b.y) / n, (a.y * b.x - a.x * b.y) / n);
+    let n = norm_sqr(b);
+    return vec2<f32>(
+        (keep(a.x * b.x) + keep(a.y * b.y)) / n,
+        (keep(a.y * b.x) - keep(a.x * b.y)) / n,
+    );
 }
 
 // `1 / b`: num-complex's division with a = 1, whose zero products drop out exactly.
 fn cinv(b: vec2<f32>) -> vec2<f32> {
-    let n = b.x * b.x + b.y * b.y;
+    let n = norm_sqr(b);
     return vec2<f32>(b.x / n, -b.y / n);
 }
 
@@ -147,9 +172,15 @@ struct Step {
 fn quadratic_step(z: vec2<f32>, dz: vec2<f32>, c: vec2<f32>, dc: f32, derivative: bool) -> Step {
     var d = dz;
     if derivative {
-        d = vec2<f32>((z.x * dz.x - z.y * dz.y) * 2.0 + dc, (z.x * dz.y + z.y * dz.x) * 2.0);
+        d = vec2<f32>(
+            keep((keep(z.x * dz.x) - keep(z.y * dz.y)) * 2.0) + dc,
+            (keep(z.x * dz.y) + keep(z.y * dz.x)) * 2.0,
+        );
     }
-    return Step(vec2<f32>(z.x * z.x - z.y * z.y + c.x, (z.x + z.x) * z.y + c.y), d);
+    return Step(
+        vec2<f32>(keep(keep(z.x * z.x) - keep(z.y * z.y)) + c.x, keep((z.x + z.x) * z.y) + c.y),
+        d,
+    );
 }
 
 // `z^d + c` and `d z^(d−1) dz + dc` (fractal-core's Multibrot step).
@@ -171,7 +202,7 @@ fn multibrot_step(z: vec2<f32>, dz: vec2<f32>, c: vec2<f32>, dc: f32, derivative
     var d = dz;
     if derivative {
         let g = cmul(w, dz);
-        d = vec2<f32>(g.x * params.power + dc, g.y * params.power);
+        d = vec2<f32>(keep(g.x * params.power) + dc, g.y * params.power);
     }
     return Step(vec2<f32>(zd.x + c.x, zd.y + c.y), d);
 }
@@ -232,7 +263,7 @@ fn iterate_orbit(point: vec2<f32>) -> Escape {
         n = 0u;
     }
     loop {
-        if !(z.x * z.x + z.y * z.y <= params.r2) {
+        if !(norm_sqr(z) <= params.r2) {
             return Escape(n, OUTCOME_ESCAPED, z, dz);
         }
         if n >= max {
@@ -258,7 +289,7 @@ fn iterate_newton(point: vec2<f32>) -> Escape {
     for (var n = 0u; n <= max; n++) {
         for (var k = 0u; k < count; k++) {
             let d = z - params.roots[k].xy;
-            if d.x * d.x + d.y * d.y < params.tolerance2 {
+            if norm_sqr(d) < params.tolerance2 {
                 return Escape(n, OUTCOME_CONVERGED + k, z, dz);
             }
         }
