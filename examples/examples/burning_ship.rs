@@ -45,7 +45,7 @@ fn main() -> Result<(), Report> {
         &view,
         &colouring,
         &cli.view.output,
-        Backend::requested(cli.view.gpu)?,
+        Backend::requested(cli.view.gpu),
     )?;
     Ok(())
 }

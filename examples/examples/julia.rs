@@ -97,7 +97,7 @@ fn draw<F: fractal_gpu::GpuFamily>(cli: &Cli, family: F) -> Result<(), Report> {
         &view,
         &colouring,
         &cli.view.output,
-        Backend::requested(cli.view.gpu)?,
+        Backend::requested(cli.view.gpu),
     )?;
     Ok(())
 }

@@ -104,18 +104,11 @@ pub enum Backend {
 }
 
 impl Backend {
-    /// The GPU when `gpu` is set.
-    ///
-    /// # Errors
-    /// As [`kernel`], when `gpu` is set and no GPU can be used.
-    pub fn requested(gpu: bool) -> Result<Self, fractal_gpu::Error> {
-        if gpu {
-            let kernel = kernel()?;
-            println!("rendering on {}", kernel.context().describe());
-            Ok(Self::Gpu(kernel))
-        } else {
-            Ok(Self::Cpu)
-        }
+    /// The GPU when `gpu` is set and one can be used, else the CPU, saying which as
+    /// [`requested`] does (so `--gpu` on a machine without an adapter still makes the
+    /// picture, and says it did so on the CPU).
+    pub fn requested(gpu: bool) -> Self {
+        requested(gpu, |_| kernel()).map_or(Self::Cpu, Self::Gpu)
     }
 
     /// The GPU if an adapter can be opened, else the CPU; says which on standard output.
@@ -157,19 +150,7 @@ impl NoiseBackend {
     /// falls back to the CPU (so an example asked for `--gpu` on a machine without one still
     /// makes its picture, and says it did so on the CPU).
     pub fn requested(gpu: bool) -> Self {
-        if !gpu {
-            return Self::Cpu;
-        }
-        match noise_kernel() {
-            Ok(kernel) => {
-                println!("noise fields on {}", kernel.context().describe());
-                Self::Gpu(kernel)
-            }
-            Err(e) => {
-                eprintln!("warning: --gpu: no GPU can be used ({e}); filling on the CPU instead");
-                Self::Cpu
-            }
-        }
+        requested(gpu, |_| noise_kernel()).map_or(Self::Cpu, Self::Gpu)
     }
 
     /// The GPU if an adapter can be opened, else the CPU; says which on standard output.
