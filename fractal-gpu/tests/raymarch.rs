@@ -32,17 +32,7 @@ use proptest::test_runner::{Config, TestCaseError, TestRunner};
 const W: u32 = 96;
 const H: u32 = 64;
 
-fn validate(name: &str, source: &str) -> naga::Module {
-    let m = naga::front::wgsl::parse_str(source)
-        .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(source)));
-    naga::valid::Validator::new(
-        naga::valid::ValidationFlags::all(),
-        naga::valid::Capabilities::empty(),
-    )
-    .validate(&m)
-    .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(source)));
-    m
-}
+use common::validate;
 
 /// Every fixed scene of tests/scenes (every node kind the compiler supports), and the
 /// coloured scenes of the parity tests, compile to ray marchers that naga validates.

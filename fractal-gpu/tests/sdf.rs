@@ -492,14 +492,7 @@ proptest! {
         let scene = Scene::new(node).map_err(|e| TestCaseError::fail(e.to_string()))?;
         let shader = compile_scene(&scene).map_err(|e| TestCaseError::fail(e.to_string()))?;
         let source = shader.source();
-        let module = naga::front::wgsl::parse_str(source)
-            .map_err(|e| TestCaseError::fail(e.emit_to_string(source)))?;
-        naga::valid::Validator::new(
-            naga::valid::ValidationFlags::all(),
-            naga::valid::Capabilities::empty(),
-        )
-        .validate(&module)
-        .map_err(|e| TestCaseError::fail(e.emit_to_string(source)))?;
+        common::checked_module(source).map_err(TestCaseError::fail)?;
         prop_assert_eq!(shader.node_count(), scene.root().node_count());
     }
 }

@@ -1,6 +1,8 @@
 //! Every shader parses and validates with naga (no adapter needed), and every uniform and
 //! record struct has the same layout in Rust and in WGSL.
 
+mod common;
+
 use fractal_gpu::layout::{ColourParams, EscapeParams, EscapeRecord};
 use fractal_gpu::layout::{NoiseAxis, NoiseField, NoiseParams};
 use fractal_gpu::wgsl;
@@ -12,13 +14,7 @@ fn module(source: &str) -> naga::Module {
 #[test]
 fn every_shader_parses_and_validates() {
     for (name, source) in wgsl::ALL {
-        let m = module(source);
-        naga::valid::Validator::new(
-            naga::valid::ValidationFlags::all(),
-            naga::valid::Capabilities::empty(),
-        )
-        .validate(&m)
-        .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(source)));
+        common::validate(name, source);
     }
 }
 
@@ -192,14 +188,7 @@ fn generated_scene_shaders_parse_and_validate() {
     for (name, scene) in &all {
         let shader = fractal_gpu::compile_scene(scene).unwrap_or_else(|e| panic!("{name}: {e}"));
         let source = shader.source();
-        let m = naga::front::wgsl::parse_str(source)
-            .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(source)));
-        naga::valid::Validator::new(
-            naga::valid::ValidationFlags::all(),
-            naga::valid::Capabilities::empty(),
-        )
-        .validate(&m)
-        .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(source)));
+        let m = common::validate(name, source);
         let entries: Vec<&str> = m.entry_points.iter().map(|e| e.name.as_str()).collect();
         assert_eq!(entries, ["scene_grid", "scene_points"], "{name}");
         assert!(

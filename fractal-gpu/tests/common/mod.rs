@@ -7,6 +7,24 @@ use std::sync::OnceLock;
 
 use fractal_gpu::{EscapeKernel, GpuContext, NoiseKernel};
 
+/// `source` parsed and validated by naga (no adapter needed), or naga's message with the
+/// source lines it points at.
+pub(crate) fn checked_module(source: &str) -> Result<naga::Module, String> {
+    let m = naga::front::wgsl::parse_str(source).map_err(|e| e.emit_to_string(source))?;
+    naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::empty(),
+    )
+    .validate(&m)
+    .map_err(|e| e.emit_to_string(source))?;
+    Ok(m)
+}
+
+/// [`checked_module`], failing the test with `name` and naga's message on an error.
+pub(crate) fn validate(name: &str, source: &str) -> naga::Module {
+    checked_module(source).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
 /// The shared context, or `None` (after saying so) when there is no adapter and
 /// `FRACTAL_GPU_REQUIRE=1` is not set. With it set, a missing adapter fails the test.
 pub(crate) fn gpu() -> Option<GpuContext> {
