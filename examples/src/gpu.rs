@@ -6,8 +6,9 @@
 //!   noise kernels, which give the same values within 10⁻⁵), used by the `noise`, `terrain`
 //!   and `caves` examples.
 //! - 3D fractal distance grids: [`fractal3d_kernel`].
-//! - Anything else on the shared context: [`context_requested`], which falls back to the CPU
-//!   (with a warning) when no adapter can be opened.
+//! - Anything else on the shared context: [`requested`] (a kernel or renderer built on it) and
+//!   [`context_requested`], which fall back to the CPU (with a warning) when no adapter can be
+//!   opened.
 //! - Examples without a GPU path: [`NoGpuPath`], the error their `--gpu` returns.
 //!
 //! The kernels are compiled once per process, on first use, on fractal-gpu's shared context.

@@ -11,7 +11,8 @@
 /// [`EscapeRecord`](crate::EscapeRecord) per sample to binding 2; `colour_pixels` reads
 /// [`ColourParams`](crate::ColourParams) at binding 3 and writes one packed RGBA8 `u32` per
 /// pixel to binding 4. Workgroups are 8 × 8; `global_invocation_id.y` counts rows from
-/// `EscapeParams::row_start`.
+/// `EscapeParams::row_start`. `EscapeParams::zero` must be 0: the orbit's products and sums
+/// pass through an xor with it, which keeps the driver from fusing or regrouping them.
 pub const ESCAPE: &str = include_str!("wgsl/escape.wgsl");
 
 /// Noise: fractal-noise's Perlin, simplex, value, cubic value, Worley and white kernels,
