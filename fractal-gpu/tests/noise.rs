@@ -13,8 +13,8 @@ use std::sync::Mutex;
 
 use fractal_gpu::{Error, GpuNoise, NoiseKernel};
 use fractal_noise::{
-    Billow, Fbm, Grid, Hybrid, Metric, Noise, NoiseExt, Octaves, Perlin, Ridged, Simplex,
-    Turbulence, Value, ValueCubic, Warp, White, Worley, WorleyOutput,
+    Billow, Fbm, Grid, Hybrid, Metric, Noise, NoiseExt, NoiseGradient, Octaves, Perlin, Ridged,
+    Simplex, Turbulence, Value, ValueCubic, Warp, White, Worley, WorleyOutput, warp_offset,
 };
 use proptest::prelude::*;
 
@@ -91,6 +91,99 @@ where
         gpu[at],
         grid
     );
+    Ok(())
+}
+
+/// How far one value of a sum may move between the GPU and the CPU before a warp feeds it
+/// back: a few ulps of a value near 1 (the sums measure within 6·10⁻⁸; the coordinates the
+/// CPU rounds in f64 and the GPU forms exactly can put a point across an f32 rounding
+/// boundary).
+const SUM_SLACK: f64 = 1.0 / (1u32 << 22) as f64;
+
+/// A first-order estimate of how far `Warp::iterated(noise, warp, a, iterations)` at `p` moves
+/// when each value of its sums moves by [`SUM_SLACK`]: the warp adds its values, times `a`,
+/// to the coordinates it samples next, so a difference grows by `|a|·|∇W|` per iteration and
+/// by `|a|·|∇N|` at the end (the local gradients at the CPU's points, from fractal-noise's
+/// analytic gradients).
+fn warp_sensitivity<N, W, const D: usize>(
+    noise: &N,
+    warp: &W,
+    a: f64,
+    iterations: u32,
+    p: [f64; D],
+) -> f64
+where
+    N: NoiseGradient<D>,
+    W: NoiseGradient<D>,
+{
+    let norm = |g: [f32; D]| g.iter().map(|x| f64::from(*x).powi(2)).sum::<f64>().sqrt();
+    let mut d = [0.0f64; D];
+    let mut e = 0.0f64;
+    for i in 0..iterations as usize {
+        let mut next = [0.0f64; D];
+        let mut e2 = 0.0f64;
+        for (c, v) in next.iter_mut().enumerate() {
+            let q: [f64; D] = core::array::from_fn(|k| (p[k] + a * d[k]) + warp_offset(i, c, k));
+            let g = warp.sample_gradient(q);
+            *v = f64::from(g.value);
+            let ec = norm(g.gradient) * a.abs() * e + SUM_SLACK;
+            e2 += ec * ec;
+        }
+        d = next;
+        e = e2.sqrt();
+    }
+    let q: [f64; D] = core::array::from_fn(|k| p[k] + a * d[k]);
+    norm(noise.sample_gradient(q).gradient) * a.abs() * e + SUM_SLACK
+}
+
+/// [`compare`] for a warp of sums, whose bound at each sample is [`BOUND`] plus four times
+/// its [`warp_sensitivity`]: where the warp's own gradients amplify an ulp of its inner values
+/// past 10⁻⁵, no f32 evaluation (the CPU's included) is determined that closely.
+fn compare_warp<N, W, const D: usize>(
+    what: &str,
+    (noise, warp, a, iterations): (&N, &W, f64, u32),
+    grid: &Grid<D>,
+) -> Result<(), TestCaseError>
+where
+    N: NoiseGradient<D> + GpuNoise<D> + Clone,
+    W: NoiseGradient<D> + GpuNoise<D> + Clone,
+    Warp<N, W>: GpuNoise<D> + Noise<D>,
+{
+    let Some(kernel) = common::noise_kernel() else {
+        return Ok(());
+    };
+    let warped = Warp::iterated(noise.clone(), warp.clone(), a, iterations).expect("valid");
+    let gpu = kernel
+        .fill_grid(&warped, grid)
+        .map_err(|e| TestCaseError::fail(format!("{what}: {e}")))?;
+    let cpu = warped.fill_grid(grid);
+    prop_assert_eq!(gpu.len(), cpu.len());
+    let size = grid.size();
+    let mut worst = 0.0f64;
+    for (l, (c, g)) in cpu.iter().zip(&gpu).enumerate() {
+        let mut rest = l;
+        let index: [usize; D] = core::array::from_fn(|k| {
+            let i = rest % size[k];
+            rest /= size[k];
+            i
+        });
+        let p = grid.point(index);
+        let d = (f64::from(*c) - f64::from(*g)).abs();
+        let bound = BOUND + 4.0 * warp_sensitivity(noise, warp, a, iterations, p);
+        prop_assert!(
+            d <= bound,
+            "{}: |GPU − CPU| = {:e} over {:e} at sample {} (CPU {}, GPU {}), grid {:?}",
+            what,
+            d,
+            bound,
+            l,
+            c,
+            g,
+            grid
+        );
+        worst = worst.max(d);
+    }
+    record(what, worst);
     Ok(())
 }
 
@@ -210,6 +303,26 @@ macro_rules! with_warp_kernel {
     };
 }
 
+/// The kernels with analytic gradients (Perlin, simplex, value), for the warps of sums.
+macro_rules! with_gradient_kernel {
+    ($kind:expr, $seed:expr, |$k:ident, $name:ident| $body:expr) => {
+        match $kind {
+            0 => {
+                let ($k, $name) = (Perlin::new($seed), "perlin");
+                $body
+            }
+            1 => {
+                let ($k, $name) = (Simplex::new($seed), "simplex");
+                $body
+            }
+            _ => {
+                let ($k, $name) = (Value::new($seed), "value");
+                $body
+            }
+        }
+    };
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(CASES))]
 
@@ -289,13 +402,12 @@ proptest! {
     fn warps_of_sums_match_the_cpu(kinds in (0..3u8, 0..3u8), seeds in any::<(u64, u64)>(),
                                    on in octaves(), ow in octaves(), amplitude in -1.0..1.0f64,
                                    iterations in 1u32..=2, g2 in grid2(NEAR), g3 in grid3(NEAR)) {
-        let w = Worley::new(seeds.1);
-        with_warp_kernel!(kinds.0, seeds.0, w, |n, nname| {
-            with_warp_kernel!(kinds.1, seeds.1, w, |v, vname| {
-                let warped = Warp::iterated(Fbm::new(n, on), Fbm::new(v, ow), amplitude, iterations)
-                    .expect("valid");
-                compare(&format!("warp of sums: fbm {nname} by fbm {vname} 2D"), &warped, &g2)?;
-                compare(&format!("warp of sums: fbm {nname} by fbm {vname} 3D"), &warped, &g3)
+        with_gradient_kernel!(kinds.0, seeds.0, |n, nname| {
+            with_gradient_kernel!(kinds.1, seeds.1, |v, vname| {
+                let (fn_, fv) = (Fbm::new(n, on), Fbm::new(v, ow));
+                let warp = (&fn_, &fv, amplitude, iterations);
+                compare_warp(&format!("warp of sums: fbm {nname} by fbm {vname} 2D"), warp, &g2)?;
+                compare_warp(&format!("warp of sums: fbm {nname} by fbm {vname} 3D"), warp, &g3)
             })
         })?;
         passed("warp of sums");
