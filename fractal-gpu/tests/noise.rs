@@ -246,10 +246,10 @@ fn worley() -> impl Strategy<Value = Worley> {
     })
 }
 
-/// Binds `$k` to kernel number `$kind` (Perlin, simplex, value, cubic value, Worley, white)
-/// of seed `$seed` and evaluates `$body` with it, under the label `$name`.
-macro_rules! with_kernel {
-    ($kind:expr, $seed:expr, $worley:expr, |$k:ident, $name:ident| $body:expr) => {
+/// Binds `$k` to kernel number `$kind` among those with analytic gradients (Perlin, simplex,
+/// value) of seed `$seed` and evaluates `$body` with it, under the label `$name`.
+macro_rules! with_gradient_kernel {
+    ($kind:expr, $seed:expr, |$k:ident, $name:ident| $body:expr) => {
         match $kind {
             0 => {
                 let ($k, $name) = (Perlin::new($seed), "perlin");
@@ -259,10 +259,20 @@ macro_rules! with_kernel {
                 let ($k, $name) = (Simplex::new($seed), "simplex");
                 $body
             }
-            2 => {
+            _ => {
                 let ($k, $name) = (Value::new($seed), "value");
                 $body
             }
+        }
+    };
+}
+
+/// Binds `$k` to kernel number `$kind` (Perlin, simplex, value, cubic value, Worley, white)
+/// of seed `$seed` and evaluates `$body` with it, under the label `$name`.
+macro_rules! with_kernel {
+    ($kind:expr, $seed:expr, $worley:expr, |$k:ident, $name:ident| $body:expr) => {
+        match $kind {
+            0..=2 => with_gradient_kernel!($kind, $seed, |$k, $name| $body),
             3 => {
                 let ($k, $name) = (ValueCubic::new($seed), "value cubic");
                 $body
@@ -279,44 +289,13 @@ macro_rules! with_kernel {
     };
 }
 
-/// The same for the kernels a warp combines (Perlin, simplex, value, Worley).
+/// The same for the kernels a warp combines: those of [`with_gradient_kernel`] and Worley.
 macro_rules! with_warp_kernel {
     ($kind:expr, $seed:expr, $worley:expr, |$k:ident, $name:ident| $body:expr) => {
         match $kind {
-            0 => {
-                let ($k, $name) = (Perlin::new($seed), "perlin");
-                $body
-            }
-            1 => {
-                let ($k, $name) = (Simplex::new($seed), "simplex");
-                $body
-            }
-            2 => {
-                let ($k, $name) = (Value::new($seed), "value");
-                $body
-            }
+            0..=2 => with_gradient_kernel!($kind, $seed, |$k, $name| $body),
             _ => {
                 let ($k, $name) = ($worley, "worley");
-                $body
-            }
-        }
-    };
-}
-
-/// The kernels with analytic gradients (Perlin, simplex, value), for the warps of sums.
-macro_rules! with_gradient_kernel {
-    ($kind:expr, $seed:expr, |$k:ident, $name:ident| $body:expr) => {
-        match $kind {
-            0 => {
-                let ($k, $name) = (Perlin::new($seed), "perlin");
-                $body
-            }
-            1 => {
-                let ($k, $name) = (Simplex::new($seed), "simplex");
-                $body
-            }
-            _ => {
-                let ($k, $name) = (Value::new($seed), "value");
                 $body
             }
         }
