@@ -5,7 +5,9 @@
 //! ([`Sdf::distance_lanes`](crate::Sdf::distance_lanes), `F = `[`Lanes`]) are that one
 //! body instantiated twice. [`Lanes`] applies each operation lane by lane with the same
 //! `f32` operation, in the same order, with no fused multiply-add, so the two forms give the
-//! same bits by construction (the tests check it for every node). Functions without a
+//! same bits by construction (the tests check it for every node), NaNs aside: a NaN is a
+//! NaN in both forms, but Rust leaves its sign and payload unspecified, and they were seen
+//! to differ between builds. Functions without a
 //! vector form (`sin`, `atan2`, a fractal's orbit) go through [`Value::map`], which calls the
 //! same scalar function on each lane.
 

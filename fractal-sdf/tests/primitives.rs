@@ -1352,16 +1352,27 @@ fn special_points(b: Aabb) -> Vec<Vec3> {
     out
 }
 
+/// The bits of `d`, with every NaN as `f32::NAN`'s: Rust does not fix the sign or payload of
+/// a NaN that an operation returns (RFC 3514), and the same source compiled into a different
+/// codegen unit was seen to return `-NaN` where the point form returned `NaN`.
+fn bits(d: f32) -> u32 {
+    if d.is_nan() {
+        f32::NAN.to_bits()
+    } else {
+        d.to_bits()
+    }
+}
+
 fn check_lanes<S: Sdf>(name: &str, s: &S, r: &mut Pcg64Mcg) {
     let mut pts = special_points(s.bounds());
     let sb = sample_box(s.bounds());
     pts.extend((0..200).map(|_| random_in(r, sb)));
     pts.push(Vec3::splat(f32::NAN));
-    let want: Vec<u32> = pts.iter().map(|p| s.distance(*p).to_bits()).collect();
+    let want: Vec<u32> = pts.iter().map(|p| bits(s.distance(*p))).collect();
     let mut out = vec![0.0; pts.len()];
     assert_eq!(distance_batch(s, &pts, &mut out), pts.len());
     assert_eq!(
-        out.iter().map(|d| d.to_bits()).collect::<Vec<_>>(),
+        out.iter().map(|&d| bits(d)).collect::<Vec<_>>(),
         want,
         "{name}"
     );
@@ -1369,7 +1380,7 @@ fn check_lanes<S: Sdf>(name: &str, s: &S, r: &mut Pcg64Mcg) {
         let mut out = vec![0.0; pts.len()];
         distance_batch_at(level, s, &pts, &mut out);
         assert_eq!(
-            out.iter().map(|d| d.to_bits()).collect::<Vec<_>>(),
+            out.iter().map(|&d| bits(d)).collect::<Vec<_>>(),
             want,
             "{name} at {level:?}"
         );
