@@ -223,10 +223,28 @@ macro_rules! dispatch {
     };
 }
 
+/// One arm of [`Node::eval`] in builds with debug assertions: the held struct's distance,
+/// which is its own `eval`, behind an ordinary `#[inline]` call.
+///
+/// Those bodies are `#[inline(always)]`, so that a static tree compiles to one function
+/// inside the SIMD dispatch. Unoptimised, that put the temporaries of every arm in
+/// `Node::eval`'s one frame (about 650 KB at [`Lanes`](crate::Lanes)), once per level of
+/// the tree, and a debug build of the `raymarch` example overflowed a rayon worker's 2 MiB
+/// stack. An unoptimised build keeps this call out of line, so each arm has a frame of its
+/// own. Builds without debug assertions (release, bench) call `eval` directly, as before.
+#[cfg(debug_assertions)]
+#[inline]
+fn eval_arm<S: crate::Sdf, F: Value>(n: &S, p: V3<F>) -> F {
+    F::eval(n, p)
+}
+
 impl Node {
     /// The distance at `p`, for a point or for lanes: the held struct's own `eval`.
     #[inline]
     pub fn eval<F: Value>(&self, p: V3<F>) -> F {
+        #[cfg(debug_assertions)]
+        return dispatch!(self, n => eval_arm(n, p));
+        #[cfg(not(debug_assertions))]
         dispatch!(self, n => n.eval(p))
     }
 
