@@ -206,18 +206,16 @@ fn coloured_scenes_match_the_cpu() {
 }
 
 /// Each node kind alone (grey, default lights, shadows and occlusion); the scenes of
-/// tests/scenes are about 2 units across. Of the noise displacements only the one-octave
-/// scene is rendered: lavapipe takes 30 to 100 s to compile the ray marchers of the others
-/// (the noise is inlined at every call of the distance), which naga still validates above.
+/// tests/scenes are about 2 units across. The noise displacements are the slowest to
+/// compile, since the driver inlines the noise at every call of the distance: 80 to 90 s
+/// for all five on lavapipe without Mesa's shader cache, since the tetrahedral normal
+/// became a loop (142 s before).
 #[test]
 fn every_kind_of_node_matches_the_cpu() {
     let Some(gpu) = common::gpu() else { return };
     let settings = RenderSettings::default();
     let cam = camera(Vec3::new(2.0, 2.2, 4.0));
     for (name, scene) in scenes::every_kind() {
-        if name.starts_with("displace") && name != "displace (one octave)" {
-            continue;
-        }
         let renderer = SceneRenderer::new(&gpu, &scene).expect("the scene compiles");
         let got = renderer
             .render(&cam, &settings, 48, 32)

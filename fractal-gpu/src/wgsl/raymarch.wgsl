@@ -282,18 +282,21 @@ fn rm_normal(p: vec3<f32>) -> vec3<f32> {
     return rm_normal_tetrahedral(p);
 }
 
-// `normal_tetrahedral`: Σ k·d(p + h·k) over the tetrahedron's vertices, normalised.
+// `normal_tetrahedral`: Σ k·d(p + h·k) over the tetrahedron's vertices, in the CPU's
+// order, normalised. A loop, so that the distance has one call site here: drivers inline
+// it at every call, and a noise-displaced scene's shader took four copies of its FBM.
 fn rm_normal_tetrahedral(p: vec3<f32>) -> vec3<f32> {
     let h = rm.normal_step;
+    var k = array<vec3<f32>, 4>(
+        vec3<f32>(1.0, -1.0, -1.0),
+        vec3<f32>(-1.0, -1.0, 1.0),
+        vec3<f32>(-1.0, 1.0, -1.0),
+        vec3<f32>(1.0, 1.0, 1.0),
+    );
     var n = vec3<f32>(0.0);
-    let k0 = vec3<f32>(1.0, -1.0, -1.0);
-    let k1 = vec3<f32>(-1.0, -1.0, 1.0);
-    let k2 = vec3<f32>(-1.0, 1.0, -1.0);
-    let k3 = vec3<f32>(1.0, 1.0, 1.0);
-    n += k0 * scene_distance(p + k0 * h);
-    n += k1 * scene_distance(p + k1 * h);
-    n += k2 * scene_distance(p + k2 * h);
-    n += k3 * scene_distance(p + k3 * h);
+    for (var i = 0u; i < 4u; i += 1u) {
+        n += k[i] * scene_distance(p + k[i] * h);
+    }
     return rm_normalize_or_zero(n);
 }
 
