@@ -19,7 +19,7 @@ mod scenes;
 
 use common::images;
 use fractal_core::{CosinePalette, RgbaImage};
-use fractal_gpu::{Error, SceneRenderer, compile_raymarch};
+use fractal_gpu::{Error, GpuContext, SceneRenderer, compile_raymarch};
 use fractal_sdf::{
     AoSettings, Blend, Camera, ColourMode, Fog, IntoNode, Light, MAX_LIGHTS, MarchSettings, Node,
     RenderSettings, Scene, SdfExt, ShadowSettings, ToneMapping, capsule, cuboid, plane, render,
@@ -180,18 +180,32 @@ fn covered(image: &RgbaImage, settings: &RenderSettings) -> usize {
         .count()
 }
 
-/// Renders `node` on both sides and checks them.
+/// Renders `node` on both sides at `W` × `H` and checks them.
 fn parity(name: &str, node: Node, camera: &Camera, settings: &RenderSettings) {
     let Some(gpu) = common::gpu() else { return };
     let scene = Scene::new(node).expect("a valid scene");
-    let renderer = SceneRenderer::new(&gpu, &scene).expect("the scene compiles");
+    parity_at(&gpu, name, &scene, camera, settings, (W, H), W * H / 10);
+}
+
+/// Renders `scene` on both sides at `size`, checks that more than `min_seen` pixels show
+/// it, and that the two images agree.
+fn parity_at(
+    gpu: &GpuContext,
+    name: &str,
+    scene: &Scene,
+    camera: &Camera,
+    settings: &RenderSettings,
+    (w, h): (u32, u32),
+    min_seen: u32,
+) {
+    let renderer = SceneRenderer::new(gpu, scene).expect("the scene compiles");
     let got = renderer
-        .render(camera, settings, W, H)
+        .render(camera, settings, w, h)
         .expect("the GPU renders");
-    let want = render(&scene, camera, settings, W, H).expect("the CPU renders");
+    let want = render(scene, camera, settings, w, h).expect("the CPU renders");
     let seen = covered(&want, settings);
     assert!(
-        seen > (W * H / 10) as usize,
+        seen > min_seen as usize,
         "{name}: the scene covers only {seen} pixels"
     );
     agree(name, &got, &want).unwrap_or_else(|e| panic!("{e}"));
@@ -216,14 +230,7 @@ fn every_kind_of_node_matches_the_cpu() {
     let settings = RenderSettings::default();
     let cam = camera(Vec3::new(2.0, 2.2, 4.0));
     for (name, scene) in scenes::every_kind() {
-        let renderer = SceneRenderer::new(&gpu, &scene).expect("the scene compiles");
-        let got = renderer
-            .render(&cam, &settings, 48, 32)
-            .expect("the GPU renders");
-        let want = render(&scene, &cam, &settings, 48, 32).expect("the CPU renders");
-        let seen = covered(&want, &settings);
-        assert!(seen > 48, "{name}: the scene covers only {seen} pixels");
-        agree(&name, &got, &want).unwrap_or_else(|e| panic!("{e}"));
+        parity_at(&gpu, &name, &scene, &cam, &settings, (48, 32), 48);
     }
 }
 
@@ -547,14 +554,7 @@ fn fractal_colourings_match_the_cpu() {
                 .into_node();
             let name = format!("{name}, by {how}");
             let scene = Scene::new(node).expect("a valid scene");
-            let renderer = SceneRenderer::new(&gpu, &scene).expect("the scene compiles");
-            let got = renderer
-                .render(&cam, &settings, 48, 32)
-                .expect("the GPU renders");
-            let want = render(&scene, &cam, &settings, 48, 32).expect("the CPU renders");
-            let seen = covered(&want, &settings);
-            assert!(seen > 48, "{name}: the scene covers only {seen} pixels");
-            agree(&name, &got, &want).unwrap_or_else(|e| panic!("{e}"));
+            parity_at(&gpu, &name, &scene, &cam, &settings, (48, 32), 48);
         }
     }
     // Inside CSG: the colour passes through the operators that pick it.
